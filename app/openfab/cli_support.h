@@ -1,0 +1,21 @@
+#pragma once
+// Shared pieces of the `openfab` subcommands: Ctrl-C handling, warnings
+// about the world, number formatting.
+#include <string>
+
+#include "core/common/cancel.h"
+#include "core/world/fab_world.h"
+
+namespace openfab::cli {
+
+// The token Ctrl-C (SIGINT) and SIGTERM cancel; installed on first use.
+const CancelToken& interruptToken();
+
+// Prints a warning for every open or non-manifold shape, with the rule used.
+void warnAboutShapes(const world::FabWorld& world);
+
+std::string humanBytes(double bytes);
+std::string humanCount(double count);
+std::string humanSeconds(double seconds);
+
+}  // namespace openfab::cli

@@ -1,0 +1,31 @@
+#include "core/common/memory.h"
+
+#include <fstream>
+#include <string>
+
+namespace openfab {
+
+void MemoryLedger::add(std::size_t bytes) {
+  const std::size_t now = current_.fetch_add(bytes) + bytes;
+  std::size_t peak = peak_.load();
+  while (now > peak && !peak_.compare_exchange_weak(peak, now)) {
+  }
+}
+
+void MemoryLedger::release(std::size_t bytes) { current_.fetch_sub(bytes); }
+
+std::size_t peakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmHWM:") {
+      std::size_t kb = 0;
+      status >> kb;
+      return kb * 1024;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return 0;
+}
+
+}  // namespace openfab

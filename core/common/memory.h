@@ -1,0 +1,25 @@
+#pragma once
+// Memory accounting. The engine sizes its slabs from a byte budget and
+// records every large buffer it holds in a MemoryLedger, so that tests can
+// check the budget holds without relying on the process's RSS.
+#include <atomic>
+#include <cstddef>
+
+namespace openfab {
+
+class MemoryLedger {
+ public:
+  void add(std::size_t bytes);
+  void release(std::size_t bytes);
+  std::size_t current() const { return current_.load(); }
+  std::size_t peak() const { return peak_.load(); }
+
+ private:
+  std::atomic<std::size_t> current_{0};
+  std::atomic<std::size_t> peak_{0};
+};
+
+// Peak resident set size of this process in bytes (VmHWM), 0 if unknown.
+std::size_t peakResidentBytes();
+
+}  // namespace openfab

@@ -1,0 +1,12 @@
+# The dither stage (thesis §4.6, §6.1): threshold, Floyd-Steinberg per
+# layer, 3D error diffusion, blue-noise ordered dithering, quality report.
+add_library(openfab_dither STATIC
+  ditherer.cpp
+  material_channels.cpp
+  error_diffusion_ditherer.cpp
+  blue_noise_mask.cpp
+  blue_noise_ditherer.cpp
+  dither_quality.cpp)
+openfab_target_defaults(openfab_dither)
+target_link_libraries(openfab_dither PUBLIC openfab_common openfab_engine nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb)

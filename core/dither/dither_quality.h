@@ -1,0 +1,57 @@
+#pragma once
+// Quality report of a dithered print, fed slab by slab in printer order
+// alongside the ditherer: for each material the target fraction (sum of
+// its quantities over the non-void voxels) against the achieved fraction
+// (voxels that received it), and the local error, the mean absolute
+// fraction error |target - achieved| / voxels over 8x8 windows of each
+// layer and over 8x8x8 windows (aligned to x, y = 0 and to global layers
+// that are multiples of 8; windows without material are skipped). Memory:
+// one set of window sums per 8x8 column for the 8-layer band in progress.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/dither/ditherer.h"
+#include "core/dither/material_channels.h"
+
+namespace openfab::dither {
+
+class DitherQuality {
+ public:
+  static constexpr int kWindow = 8;
+
+  void addSlab(const engine::MixtureGrid& mixtures, const SlabShape& shape, std::span<const std::uint8_t> slots);
+  // Flushes the last partial 8-layer band; call once after the last slab.
+  void finish();
+
+  struct Material {
+    engine::MaterialSlot slot = 0;
+    double targetFraction = 0, achievedFraction = 0;
+    double localError2d = 0, localError3d = 0;  // mean over windows
+  };
+  std::vector<Material> materials() const;
+  // {"voxels": n, "materials": [{"slot", "target", "achieved",
+  //  "localError8x8", "localError8x8x8"}], "localError8x8": mean over
+  //  materials, "localError8x8x8": ...}
+  nlohmann::json toJson() const;
+
+ private:
+  struct Windows {  // per window: voxel count, then per channel target / achieved sums
+    std::vector<double> count;
+    std::vector<std::vector<double>> target, achieved;
+    void reset(std::size_t windows, int channels);
+    void widen(int channels);
+  };
+  // Adds the windows' mean absolute errors per channel to sum/counted.
+  void flush(Windows& w, std::vector<double>& errorSum, std::vector<double>& windowsCounted);
+  void widenAll();
+
+  MaterialChannels channels_;
+  std::size_t voxels_ = 0;
+  std::vector<double> target_, achieved_;
+  std::vector<double> error2d_, windows2d_, error3d_, windows3d_;
+  Windows layer_, band_;
+  int nx_ = 0, ny_ = 0, band_index_ = -1;
+};
+
+}  // namespace openfab::dither

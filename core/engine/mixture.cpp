@@ -1,0 +1,40 @@
+#include "core/engine/mixture.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace openfab::engine {
+
+MixtureGrid::MixtureGrid(std::size_t voxelCount, int capacity)
+    : capacity_(capacity),
+      count_(voxelCount, 0),
+      slots_(voxelCount * capacity, 0),
+      quantities_(voxelCount * capacity, 0.0f) {
+  assert(capacity >= 1 && capacity <= kMaxMaterialsPerVoxel);
+}
+
+void MixtureGrid::clear(std::size_t begin, std::size_t end) { std::fill(count_.begin() + begin, count_.begin() + end, 0); }
+
+void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities) {
+  MaterialSlot* slots = slots_.data() + v * capacity_;
+  float* q = quantities_.data() + v * capacity_;
+  int n = 0;
+  float total = 0;
+  for (std::size_t i = 0; i < materials.size() && n < capacity_; ++i) {
+    if (!(quantities[i] > 0) || materials[i] == 0) continue;
+    slots[n] = materials[i];
+    q[n] = quantities[i];
+    total += quantities[i];
+    ++n;
+  }
+  for (int i = 0; i < n; ++i) q[i] /= total;
+  count_[v] = static_cast<std::uint8_t>(n);
+}
+
+void MixtureGrid::setSingle(std::size_t v, MaterialSlot material) {
+  slots_[v * capacity_] = material;
+  quantities_[v * capacity_] = 1.0f;
+  count_[v] = material ? 1 : 0;
+}
+
+}  // namespace openfab::engine

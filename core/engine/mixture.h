@@ -1,0 +1,55 @@
+#pragma once
+// Material mixtures of one slab, as the volume phase produces them and the
+// dither stage consumes them (thesis §4.5, §6.1: at most 16 materials per
+// voxel out of 64 in the world).
+//
+// Materials are named by their palette slot: 1..64 in the order of the
+// printer's material list; slot 0 is void. Storage is dense with a fixed
+// capacity K per voxel, where K is the largest number of materials any
+// object in the slab can produce (1 for constant materials), so memory is
+// exactly nx*ny*nz*K*5 bytes and known before the slab is allocated.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace openfab::engine {
+
+inline constexpr int kMaxMaterialsPerVoxel = 16;
+inline constexpr int kMaxMaterialsPerWorld = 64;
+using MaterialSlot = std::uint8_t;  // 0 = void, 1..64 = printer material
+
+class MixtureGrid {
+ public:
+  MixtureGrid() = default;
+  MixtureGrid(std::size_t voxelCount, int capacity);
+
+  std::size_t voxelCount() const { return count_.size(); }
+  int capacity() const { return capacity_; }
+  static std::size_t bytesPerVoxel(int capacity) { return 1 + std::size_t(capacity) * 5; }
+
+  // Clears voxels [begin, end) to void.
+  void clear(std::size_t begin, std::size_t end);
+  // Number of (material, quantity) entries stored for voxel v.
+  int size(std::size_t v) const { return count_[v]; }
+  std::span<const MaterialSlot> materials(std::size_t v) const {
+    return {slots_.data() + v * capacity_, count_[v]};
+  }
+  std::span<const float> quantities(std::size_t v) const {
+    return {quantities_.data() + v * capacity_, count_[v]};
+  }
+  // Replaces voxel v's mixture. Entries with quantity <= 0 are dropped, and
+  // the rest are normalised to sum to 1 (the voxel is completely filled);
+  // an empty result leaves the voxel void.
+  void set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities);
+  // Single-material shortcut.
+  void setSingle(std::size_t v, MaterialSlot material);
+
+ private:
+  int capacity_ = 0;
+  std::vector<std::uint8_t> count_;
+  std::vector<MaterialSlot> slots_;
+  std::vector<float> quantities_;
+};
+
+}  // namespace openfab::engine

@@ -1,0 +1,96 @@
+#include "core/engine/placed_object.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include <tbb/parallel_for.h>
+
+#include "core/common/error.h"
+
+namespace openfab::engine {
+namespace {
+
+PlacedObject placePart(const world::FabWorld& world, int objectIndex, const voxel::VoxelFrame& frame,
+                       const std::vector<std::uint32_t>& triangleIds, std::string name) {
+  const world::Object& o = world.objects[objectIndex];
+  const auto& mesh = *world.shapes[o.shape].mesh;
+  PlacedObject p;
+  p.name = std::move(name);
+  p.objectIndex = objectIndex;
+  p.priority = o.priority;
+
+  std::vector<glm::dvec3> moved(mesh.positions.size());
+  for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = glm::dvec3(o.transform * glm::dvec4(mesh.positions[i], 1.0));
+
+  geometry::Box3 box;
+  p.triangles.reserve(triangleIds.size());
+  for (std::uint32_t id : triangleIds) {
+    const auto& t = mesh.triangles[id];
+    for (auto v : t) box.extend(moved[v]);
+    if (auto f = voxel::FixedTriangle::make(moved[t[0]], moved[t[1]], moved[t[2]], frame)) p.triangles.push_back(*f);
+  }
+  std::stable_sort(p.triangles.begin(), p.triangles.end(),
+                   [](const auto& a, const auto& b) { return a.firstLayer < b.firstLayer; });
+  p.triangles.shrink_to_fit();
+
+  // Voxels whose centres can be inside: centres within the box.
+  auto lo = [&](int a) { return static_cast<std::int32_t>(voxel::firstCentreAtOrAbove(frame.toFixed(box.lo[a], a))); };
+  auto hi = [&](int a) { return static_cast<std::int32_t>(voxel::lastCentreAtOrBelow(frame.toFixed(box.hi[a], a)) + 1); };
+  p.bounds = {lo(0), hi(0), lo(1), hi(1), lo(2), hi(2)};
+  return p;
+}
+
+}  // namespace
+
+voxel::VoxelFrame frameOf(const world::Printer& printer) {
+  voxel::VoxelFrame f;
+  f.voxelSizeMm = {printer.voxelSizeMm(0), printer.voxelSizeMm(1), printer.voxelSizeMm(2)};
+  return f;
+}
+
+std::unique_ptr<VolumeStage> makeConstantStage(const world::FabWorld& world, const world::Object& o,
+                                               std::optional<int> materialId) {
+  if (!materialId)
+    throw InputError(world.file.string() + ": object '" + o.name + "'",
+                     "field 'fablet': this engine was started without the fablet runtime");
+  return std::make_unique<ConstantMaterialStage>(static_cast<MaterialSlot>(world.printer.slotOf(*materialId)));
+}
+
+std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel::VoxelFrame& frame,
+                                       const StageFactory& stages) {
+  struct Part {
+    int object;
+    std::optional<int> material;
+    std::vector<std::uint32_t> triangles;
+    std::string name;
+  };
+  std::vector<Part> parts;
+  for (int i = 0; i < static_cast<int>(world.objects.size()); ++i) {
+    const auto& o = world.objects[i];
+    const auto& mesh = *world.shapes[o.shape].mesh;
+    if (!o.materialId && !o.fablet && !mesh.fileMaterials.empty()) {
+      // One solid per base material of the 3MF file.
+      for (std::size_t m = 0; m < mesh.fileMaterials.size(); ++m) {
+        Part part{i, o.fileMaterialMap.at(mesh.fileMaterials[m].name), {}, o.name + "/" + mesh.fileMaterials[m].name};
+        for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t)
+          if (mesh.triangleMaterial[t] == static_cast<std::int32_t>(m)) part.triangles.push_back(t);
+        if (!part.triangles.empty()) parts.push_back(std::move(part));
+      }
+    } else {
+      Part part{i, o.materialId, std::vector<std::uint32_t>(mesh.triangles.size()), o.name};
+      std::iota(part.triangles.begin(), part.triangles.end(), 0u);
+      parts.push_back(std::move(part));
+    }
+  }
+  std::vector<PlacedObject> placed(parts.size());
+  tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t k) {
+    placed[k] = placePart(world, parts[k].object, frame, parts[k].triangles, parts[k].name);
+  });
+  // Stages are made serially: factories may compile or load resources.
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    placed[k].stage = stages(world, world.objects[parts[k].object], parts[k].material);
+  std::stable_sort(placed.begin(), placed.end(), [](const auto& a, const auto& b) { return a.priority > b.priority; });
+  return placed;
+}
+
+}  // namespace openfab::engine

@@ -1,0 +1,51 @@
+#pragma once
+// A printable object made ready for streaming (thesis §6.1 "Bounds" and
+// "Z-sort shapes"): its triangles transformed into printer space, snapped
+// to the voxel lattice and sorted by first layer, its voxel bounds, its
+// priority and its volume stage.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/engine/volume_stage.h"
+#include "core/voxel/fixed_triangle.h"
+#include "core/world/fab_world.h"
+
+namespace openfab::engine {
+
+struct VoxelBounds {
+  std::int32_t colLo = 0, colHi = 0;      // [lo, hi) voxel columns (x)
+  std::int32_t rowLo = 0, rowHi = 0;      // [lo, hi) voxel rows (y)
+  std::int32_t layerLo = 0, layerHi = 0;  // [lo, hi) layers (z)
+  bool empty() const { return colLo >= colHi || rowLo >= rowHi || layerLo >= layerHi; }
+};
+
+struct PlacedObject {
+  std::string name;
+  int objectIndex = 0;  // into FabWorld::objects
+  int priority = 0;
+  std::vector<voxel::FixedTriangle> triangles;  // sorted by firstLayer
+  VoxelBounds bounds;
+  std::unique_ptr<VolumeStage> stage;
+  std::size_t bytes() const { return triangles.capacity() * sizeof(voxel::FixedTriangle); }
+};
+
+// Makes the volume stage of one part of an object; `materialId` is the
+// part's constant material when it has one. The default factory handles
+// constant materials; the fablet runtime supplies its own.
+using StageFactory =
+    std::function<std::unique_ptr<VolumeStage>(const world::FabWorld&, const world::Object&, std::optional<int> materialId)>;
+std::unique_ptr<VolumeStage> makeConstantStage(const world::FabWorld&, const world::Object&, std::optional<int> materialId);
+
+// Places every object of the world, in priority order: higher priority
+// first, then declaration order (an earlier object wins a tie). An object
+// whose 3MF shape carries base materials and that has a material_map
+// becomes one part per base material, each voxelized as its own solid.
+std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel::VoxelFrame& frame,
+                                       const StageFactory& stages);
+
+voxel::VoxelFrame frameOf(const world::Printer& printer);
+
+}  // namespace openfab::engine

@@ -1,0 +1,295 @@
+#include "core/engine/render.h"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "core/common/error.h"
+#include "core/dither/ditherer.h"
+#include "core/voxel/parity_voxelizer.h"
+
+namespace openfab::engine {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kMaxSlabLayers = 64;
+
+// An object of the working set, with its sweep over the z-sorted triangles.
+struct ActiveObject {
+  PlacedObject* object;
+  int ownerId;                          // 1-based, in priority order
+  std::size_t nextTriangle = 0;         // first triangle not yet swept in
+  std::vector<std::uint32_t> triangles; // those that can cut this slab
+
+  void sweep(int firstLayer, int lastLayer) {
+    auto& tris = object->triangles;
+    std::erase_if(triangles, [&](std::uint32_t t) { return tris[t].lastLayer < firstLayer; });
+    while (nextTriangle < tris.size() && tris[nextTriangle].firstLayer <= lastLayer) {
+      if (tris[nextTriangle].lastLayer >= firstLayer) triangles.push_back(static_cast<std::uint32_t>(nextTriangle));
+      ++nextTriangle;
+    }
+  }
+};
+
+// Per-thread scratch for voxelizing one layer.
+struct LayerScratch {
+  std::vector<std::uint16_t> owner;  // one layer of owner ids
+  std::vector<voxel::Crossing> crossings;
+  std::vector<voxel::Run> runs;
+  std::int64_t openRows = 0;
+};
+
+// Owner bytes per voxel of the per-thread layer scratch.
+constexpr std::size_t kOwnerBytes = sizeof(std::uint16_t);
+
+class Renderer {
+ public:
+  Renderer(const world::FabWorld& world, const RenderOptions& options, output::SliceSink& sink, MemoryLedger& ledger)
+      : world_(world), options_(options), sink_(sink), ledger_(ledger) {}
+
+  output::RenderStats run() {
+    const auto start = Clock::now();
+    const voxel::VoxelFrame frame = frameOf(world_.printer);
+    objects_ = placeObjects(world_, frame, options_.stages);
+    if (objects_.size() > 0xfffe) throw InputError(label(), "more than 65534 object parts");
+    for (const auto& o : objects_) ledger_.add(o.bytes());
+    extent_ = printExtent(objects_);
+    if (extent_.voxels.empty()) throw InputError(label(), "the print is empty: no object covers a voxel centre");
+
+    const int layerCount = static_cast<int>(extent_.layerCount());
+    int first = 0, last = layerCount - 1;
+    if (options_.layers) {
+      first = options_.layers->first;
+      last = options_.layers->second;
+      if (first < 0 || last >= layerCount || first > last)
+        throw InputError("--slices", "range " + std::to_string(first + 1) + ":" + std::to_string(last + 1) +
+                                         " is outside the print's slices 1:" + std::to_string(layerCount));
+    }
+
+    const std::string ditherName = options_.dither.empty() ? world_.render.dither : options_.dither;
+    ditherer_ = dither::makeDitherer(ditherName);
+
+    slab_.columns = extent_.voxels.colHi - extent_.voxels.colLo;
+    slab_.rows = extent_.voxels.rowHi - extent_.voxels.rowLo;
+    slab_.originColumn = extent_.voxels.colLo;
+    slab_.originRow = extent_.voxels.rowLo;
+    slab_.frame = frame;
+
+    capacity_ = 1;
+    for (const auto& o : objects_) capacity_ = std::max(capacity_, o.stage->maxMaterials());
+    if (capacity_ > kMaxMaterialsPerVoxel)
+      throw InputError(label(), "a stage produces more than 16 materials per voxel");
+
+    const std::size_t layerVoxels = std::size_t(slab_.columns) * slab_.rows;
+    const int threads = tbb::this_task_arena::max_concurrency();
+    dither::SlabShape oneLayer{slab_.columns, slab_.rows, 1, 0};
+    const std::size_t bytesPerLayer =
+        layerVoxels * (MixtureGrid::bytesPerVoxel(capacity_) + 1) + ditherer_->bytesFor(oneLayer);
+    // Per-thread layer scratch is outside the slab but inside the budget.
+    const std::size_t scratch = std::size_t(threads) * layerVoxels * kOwnerBytes;
+    if (scratch >= options_.memoryBudgetBytes)
+      throw InputError("--memory-budget", budgetMessage(scratch + bytesPerLayer));
+    plan_ = planSlabs(options_.memoryBudgetBytes - scratch, bytesPerLayer, last - first + 1, threads);
+
+    output::PrintInfo info;
+    info.jobName = options_.jobName;
+    info.printer = world_.printer;
+    info.width = slab_.columns;
+    info.height = slab_.rows;
+    info.layerCount = layerCount;
+    info.firstLayer = first;
+    info.lastLayer = last;
+    info.originVoxel[0] = slab_.originColumn;
+    info.originVoxel[1] = slab_.originRow;
+    sink_.begin(info);
+    const int resumeAt = sink_.resumeFromLayer();
+    if (resumeAt > first) first = std::min(resumeAt, last + 1);
+
+    const int maxSlab = std::max(plan_.firstSlabLayers, plan_.slabLayers);
+    mixtures_ = MixtureGrid(layerVoxels * maxSlab, capacity_);
+    slots_.assign(layerVoxels * maxSlab, 0);
+    ledger_.add(plan_.bytesPerLayer * maxSlab + scratch);
+
+    output::RenderStats stats;
+    stats.threads = threads;
+    std::vector<std::size_t> queue(objects_.size());  // z-sorted object indices
+    for (std::size_t i = 0; i < queue.size(); ++i) queue[i] = i;
+    std::stable_sort(queue.begin(), queue.end(),
+                     [&](auto a, auto b) { return objects_[a].bounds.layerLo < objects_[b].bounds.layerLo; });
+    std::size_t nextQueued = 0;
+    std::vector<ActiveObject> working;
+
+    const int total = last - first + 1;
+    int done = 0;
+    for (int layer = first; layer <= last;) {
+      if (options_.cancel) options_.cancel->throwIfCancelled();
+      const int height = std::min(done == 0 ? plan_.firstSlabLayers : plan_.slabLayers, last - layer + 1);
+      slab_.firstLayer = layer;
+      slab_.layers = height;
+      const int slabLast = layer + height - 1;
+
+      // Working set: bring in objects the slab reaches, drop finished ones.
+      while (nextQueued < queue.size() && objects_[queue[nextQueued]].bounds.layerLo <= slabLast) {
+        const std::size_t k = queue[nextQueued++];
+        working.push_back({&objects_[k], static_cast<int>(k) + 1, 0, {}});
+      }
+      std::erase_if(working, [&](const ActiveObject& a) { return a.object->bounds.layerHi <= layer; });
+      std::sort(working.begin(), working.end(), [](const auto& a, const auto& b) { return a.ownerId < b.ownerId; });
+      for (auto& a : working) a.sweep(layer, slabLast);
+
+      processSlab(working);
+      if (options_.cancel) options_.cancel->throwIfCancelled();
+      if (done == 0) stats.firstSliceSeconds = seconds(start);
+
+      std::vector<output::Slice> slices(height);
+      for (int z = 0; z < height; ++z)
+        slices[z] = {layer + z, std::span<const std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels)};
+      sink_.consume(slices);
+
+      done += height;
+      layer += height;
+      stats.voxelsProcessed += std::int64_t(layerVoxels) * height;
+      if (options_.progress) options_.progress({done, total, stats.voxelsProcessed, seconds(start)});
+    }
+    stats.wallSeconds = seconds(start);
+    stats.peakEngineBytes = ledger_.peak();
+    stats.peakResidentBytes = peakResidentBytes();
+    sink_.finish(stats);
+    return stats;
+  }
+
+ private:
+  std::string label() const { return world_.file.empty() ? "fab world" : world_.file.string(); }
+
+  std::string budgetMessage(std::size_t needed) const {
+    return "a budget of " + std::to_string(options_.memoryBudgetBytes >> 20) + " MB cannot hold one layer of " +
+           std::to_string(slab_.columns) + " x " + std::to_string(slab_.rows) + " voxels (needs about " +
+           std::to_string((needed >> 20) + 1) + " MB)";
+  }
+
+  static double seconds(Clock::time_point since) {
+    return std::chrono::duration<double>(Clock::now() - since).count();
+  }
+
+  // Voxelizes the slab's layers in parallel, then runs the volume stages
+  // and the ditherer over the whole slab.
+  void processSlab(std::vector<ActiveObject>& working) {
+    const std::size_t layerVoxels = std::size_t(slab_.columns) * slab_.rows;
+    // spans[layer][k]: voxels of working[k] in that layer.
+    std::vector<std::vector<std::vector<VoxelSpan>>> spans(slab_.layers,
+                                                           std::vector<std::vector<VoxelSpan>>(working.size()));
+    tbb::parallel_for(0, slab_.layers, [&](int z) {
+      // A cancel skips the rest of the slab; run() throws before output.
+      if (options_.cancel && options_.cancel->cancelled()) return;
+      LayerScratch& s = scratch_.local();
+      mixtures_.clear(z * layerVoxels, (z + 1) * layerVoxels);
+      voxelizeLayer(working, z, s, spans[z]);
+    }, tbb::simple_partitioner());
+
+    for (std::size_t k = 0; k < working.size(); ++k) {
+      std::vector<VoxelSpan> batch;
+      for (int z = 0; z < slab_.layers; ++z) batch.insert(batch.end(), spans[z][k].begin(), spans[z][k].end());
+      if (!batch.empty()) working[k].object->stage->evaluate({slab_, batch}, mixtures_);
+    }
+    ditherer_->ditherSlab(mixtures_, {slab_.columns, slab_.rows, slab_.layers, slab_.firstLayer},
+                          std::span<std::uint8_t>(slots_.data(), layerVoxels * slab_.layers));
+  }
+
+  void voxelizeLayer(const std::vector<ActiveObject>& working, int z, LayerScratch& s,
+                     std::vector<std::vector<VoxelSpan>>& out) {
+    const std::size_t layerVoxels = std::size_t(slab_.columns) * slab_.rows;
+    s.owner.assign(layerVoxels, 0);
+    const voxel::LayerWindow window{slab_.firstLayer + z, slab_.originRow, slab_.originRow + slab_.rows,
+                                    slab_.originColumn, slab_.originColumn + slab_.columns};
+    for (std::size_t k = 0; k < working.size(); ++k) {
+      const ActiveObject& a = working[k];
+      if (window.layer < a.object->bounds.layerLo || window.layer >= a.object->bounds.layerHi) continue;
+      s.crossings.clear();
+      s.runs.clear();
+      voxel::collectCrossings(a.object->triangles, a.triangles, window, s.crossings);
+      voxel::crossingsToRuns(s.crossings, window, s.runs, s.openRows);
+      // Priority: claim only voxels no earlier (higher-priority) object owns.
+      for (const voxel::Run& r : s.runs) {
+        const std::int32_t row = r.row - slab_.originRow;
+        std::uint16_t* owner = s.owner.data() + std::size_t(row) * slab_.columns;
+        std::int32_t x = r.x0 - slab_.originColumn;
+        const std::int32_t end = r.x1 - slab_.originColumn;
+        while (x < end) {
+          while (x < end && owner[x] != 0) ++x;
+          const std::int32_t begin = x;
+          while (x < end && owner[x] == 0) owner[x++] = static_cast<std::uint16_t>(a.ownerId);
+          if (x > begin) out[k].push_back({z, row, begin, x});
+        }
+      }
+    }
+  }
+
+  const world::FabWorld& world_;
+  const RenderOptions& options_;
+  output::SliceSink& sink_;
+  MemoryLedger& ledger_;
+  std::vector<PlacedObject> objects_;
+  PrintExtent extent_;
+  SlabInfo slab_;
+  SlabPlan plan_;
+  int capacity_ = 1;
+  std::unique_ptr<dither::Ditherer> ditherer_;
+  MixtureGrid mixtures_;
+  std::vector<std::uint8_t> slots_;
+  tbb::enumerable_thread_specific<LayerScratch> scratch_;
+};
+
+}  // namespace
+
+PrintExtent printExtent(const std::vector<PlacedObject>& objects) {
+  PrintExtent e;
+  bool any = false;
+  for (const auto& o : objects) {
+    if (o.bounds.empty()) continue;
+    if (!any) {
+      e.voxels = o.bounds;
+      any = true;
+      continue;
+    }
+    e.voxels.colLo = std::min(e.voxels.colLo, o.bounds.colLo);
+    e.voxels.colHi = std::max(e.voxels.colHi, o.bounds.colHi);
+    e.voxels.rowLo = std::min(e.voxels.rowLo, o.bounds.rowLo);
+    e.voxels.rowHi = std::max(e.voxels.rowHi, o.bounds.rowHi);
+    e.voxels.layerHi = std::max(e.voxels.layerHi, o.bounds.layerHi);
+  }
+  // Slices start at the build plate, whatever the lowest object.
+  e.voxels.layerLo = 0;
+  return e;
+}
+
+SlabPlan planSlabs(std::size_t budgetBytes, std::size_t bytesPerLayer, int layerCount, int threads) {
+  SlabPlan plan;
+  plan.bytesPerLayer = bytesPerLayer;
+  if (bytesPerLayer > budgetBytes)
+    throw InputError("--memory-budget", "a budget of " + std::to_string(budgetBytes >> 20) +
+                                            " MB cannot hold one layer (needs about " +
+                                            std::to_string((bytesPerLayer >> 20) + 1) + " MB)");
+  // Taller slabs than kMaxSlabLayers buy no throughput (layers are the unit
+  // of parallel work) but cost start-up time to allocate and touch.
+  plan.slabLayers = static_cast<int>(std::min<std::size_t>({budgetBytes / bytesPerLayer, std::size_t(layerCount),
+                                                            std::size_t(kMaxSlabLayers)}));
+  plan.slabLayers = std::max(plan.slabLayers, 1);
+  plan.firstSlabLayers = std::min(plan.slabLayers, std::max(2, threads));
+  return plan;
+}
+
+output::RenderStats render(const world::FabWorld& world, const RenderOptions& options, output::SliceSink& sink,
+                           MemoryLedger* ledger) {
+  MemoryLedger local;
+  MemoryLedger& l = ledger ? *ledger : local;
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  tbb::task_arena arena(std::max(threads, 1));
+  return arena.execute([&] { return Renderer(world, options, sink, l).run(); });
+}
+
+}  // namespace openfab::engine

@@ -1,0 +1,70 @@
+#pragma once
+// The streaming fabricator (thesis chapter 6):
+//
+//   place objects (bounds, z-sort, priority order)
+//   foreach slab, in printer order (bottom up):
+//     update the working set of objects overlapping the slab
+//     foreach layer of the slab, in parallel:
+//       foreach object, highest priority first: voxelize by parity, keeping
+//       only voxels no higher-priority object took
+//     volume phase: each object's stage fills the mixtures of its voxels
+//     dither mixtures to one material per voxel
+//     hand the slab's layers to the output sink
+//
+// Slab height follows from the memory budget; memory does not grow with the
+// print's height.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/common/cancel.h"
+#include "core/common/memory.h"
+#include "core/engine/placed_object.h"
+#include "core/output/slice_sink.h"
+#include "core/world/fab_world.h"
+
+namespace openfab::engine {
+
+struct Progress {
+  int layersDone = 0;   // of this run (resumed layers excluded)
+  int layersTotal = 0;
+  std::int64_t voxelsDone = 0;
+  double seconds = 0;
+};
+
+struct RenderOptions {
+  std::size_t memoryBudgetBytes = std::size_t(1024) << 20;
+  // 0-based inclusive layer range to render; all layers when unset.
+  std::optional<std::pair<int, int>> layers;
+  std::string dither;  // empty: the world's render.dither
+  int threads = 0;     // 0: all hardware threads
+  const CancelToken* cancel = nullptr;
+  std::function<void(const Progress&)> progress;
+  StageFactory stages = makeConstantStage;
+  std::string jobName = "slice";
+};
+
+// The print's extent on the voxel lattice: x/y window over all objects and
+// layers from the build plate (layer 0) to the top of the highest object.
+struct PrintExtent {
+  VoxelBounds voxels;
+  std::int64_t layerCount() const { return voxels.layerHi; }
+};
+PrintExtent printExtent(const std::vector<PlacedObject>& objects);
+
+// Renders `world` into `sink`. Throws InputError for bad input (including a
+// budget too small for one layer) and CancelledError when cancelled.
+output::RenderStats render(const world::FabWorld& world, const RenderOptions& options, output::SliceSink& sink,
+                           MemoryLedger* ledger = nullptr);
+
+// Plan of slab heights: the first slab is short so the first slice comes
+// out quickly, the rest are as tall as the budget allows.
+struct SlabPlan {
+  int firstSlabLayers = 1;
+  int slabLayers = 1;
+  std::size_t bytesPerLayer = 0;
+};
+SlabPlan planSlabs(std::size_t budgetBytes, std::size_t bytesPerLayer, int layerCount, int threads);
+
+}  // namespace openfab::engine

@@ -1,0 +1,39 @@
+#pragma once
+// The volume phase (thesis §4.5): given the voxels an object owns in a slab
+// after priority, produce each voxel's material mixture. Constant materials
+// are the simplest stage; fablets plug in through the same interface.
+#include <span>
+#include <string>
+
+#include "core/engine/mixture.h"
+#include "core/engine/slab.h"
+
+namespace openfab::engine {
+
+struct VolumeBatch {
+  const SlabInfo& slab;
+  std::span<const VoxelSpan> spans;  // voxels owned by this object
+};
+
+class VolumeStage {
+ public:
+  virtual ~VolumeStage() = default;
+  // Most materials this stage puts in one voxel (sizes the mixture grid).
+  virtual int maxMaterials() const = 0;
+  // Writes the mixture of every voxel in batch.spans into `out`. Called
+  // from the engine thread; a stage parallelises internally.
+  virtual void evaluate(const VolumeBatch& batch, MixtureGrid& out) = 0;
+};
+
+// Every voxel gets one material.
+class ConstantMaterialStage final : public VolumeStage {
+ public:
+  explicit ConstantMaterialStage(MaterialSlot slot) : slot_(slot) {}
+  int maxMaterials() const override { return 1; }
+  void evaluate(const VolumeBatch& batch, MixtureGrid& out) override;
+
+ private:
+  MaterialSlot slot_;
+};
+
+}  // namespace openfab::engine

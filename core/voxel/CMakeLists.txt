@@ -1,0 +1,5 @@
+add_library(openfab_voxel STATIC
+  fixed_triangle.cpp
+  parity_voxelizer.cpp)
+openfab_target_defaults(openfab_voxel)
+target_link_libraries(openfab_voxel PUBLIC glm::glm)

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Configures (once) and builds OpenFab incrementally into ./build.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${OPENFAB_BUILD_DIR:-$root/build}"
+launcher=()
+if command -v ccache >/dev/null 2>&1; then
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+if [[ ! -f "$build/build.ninja" ]]; then
+  cmake -S "$root" -B "$build" -G Ninja "${launcher[@]}" >/dev/null
+fi
+cmake --build "$build"

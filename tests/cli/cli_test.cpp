@@ -1,0 +1,125 @@
+// End-to-end tests of `openfab render` and `openfab info`.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/cli/run_cli.h"
+
+namespace openfab::testing {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSamples = OPENFAB_SAMPLES;
+
+std::string smallWorld(const std::string& mesh) {
+  return R"({"printer": {"resolution_dpi": [200, 200], "layer_thickness_mm": 0.2, "build_volume_mm": [100, 100, 60],
+             "materials": [{"id": 1, "name": "white", "color": "#ffffff"}, {"id": 2, "name": "black", "color": "#000000"}]},
+             "shapes": [{"name": "m", "file": ")" + kSamples + "/meshes/" + mesh + R"("}, {"name": "s", "file": ")" +
+         kSamples + R"(/meshes/icosphere.obj"}],
+             "objects": [{"name": "m", "shape": "m", "material": 1, "transform": {"fit_height_mm": 30, "place_at": [50, 50]}},
+                         {"name": "core", "shape": "s", "material": 2, "priority": 1, "transform": {"scale": 6, "translate": [50, 50, 12]}}]})";
+}
+
+TEST(Cli, RenderWritesSlicesAndManifest) {
+  const fs::path dir = freshDir("render");
+  writeText(dir / "w.fab", smallWorld("bunny-closed-6k.obj"));
+  auto r = runCli("render " + (dir / "w.fab").string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("first slice after"), std::string::npos);
+  const auto manifest = nlohmann::json::parse(readText(dir / "out" / "manifest.json"));
+  const int slices = manifest["slice_count"];
+  EXPECT_EQ(slices, 150);  // 30 mm at 0.2 mm
+  EXPECT_TRUE(fs::exists(dir / "out" / "w_00001.png"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "w_00150.png"));
+  EXPECT_FALSE(fs::exists(dir / "out" / ".openfab-journal.jsonl"));
+  // The black material is written as (1, 1, 1) since black means void.
+  EXPECT_EQ(manifest["materials"][1]["rgb"], nlohmann::json::array({1, 1, 1}));
+  EXPECT_GT(manifest["materials"][1]["voxels"].get<long>(), 0);
+}
+
+TEST(Cli, OneAndTwoThreadsGiveByteIdenticalPngs) {
+  const fs::path dir = freshDir("threads");
+  writeText(dir / "w.fab", smallWorld("bunny-closed-6k.obj"));
+  ASSERT_EQ(runCli("render -q --threads 1 " + (dir / "w.fab").string() + " -o " + (dir / "t1").string()).exitCode, 0);
+  ASSERT_EQ(runCli("render -q --threads 2 " + (dir / "w.fab").string() + " -o " + (dir / "t2").string()).exitCode, 0);
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(dir / "t1")) {
+    if (e.path().extension() != ".png") continue;
+    EXPECT_EQ(readText(e.path()), readText(dir / "t2" / e.path().filename())) << e.path();
+    ++compared;
+  }
+  EXPECT_EQ(compared, 150);
+}
+
+TEST(Cli, SlicesRangeAndResume) {
+  const fs::path dir = freshDir("resume");
+  writeText(dir / "w.fab", smallWorld("bunny-closed-6k.obj"));
+  const std::string world = (dir / "w.fab").string();
+  ASSERT_EQ(runCli("render -q " + world + " -o " + (dir / "full").string()).exitCode, 0);
+  ASSERT_EQ(runCli("render -q --slices 10:20 " + world + " -o " + (dir / "part").string()).exitCode, 0);
+  const auto part = nlohmann::json::parse(readText(dir / "part" / "manifest.json"));
+  EXPECT_EQ(part["slice_count"], 11);
+  EXPECT_FALSE(fs::exists(dir / "part" / "w_00009.png"));
+  EXPECT_EQ(readText(dir / "part" / "w_00015.png"), readText(dir / "full" / "w_00015.png"));
+
+}
+
+TEST(Cli, InterruptedRenderLeavesNoManifestAndResumes) {
+  const fs::path dir = freshDir("interrupt");
+  std::string world = smallWorld("bunny-closed-6k.obj");
+  // Fine enough to take several seconds, so the interrupt lands mid-render.
+  world.replace(world.find("[200, 200]"), 10, "[400, 400]");
+  world.replace(world.find("0.2,"), 4, "0.05,");
+  writeText(dir / "w.fab", world);
+  const std::string fab = (dir / "w.fab").string();
+  const fs::path out = dir / "out";
+  auto r = runCli("render -q " + fab + " -o " + out.string() +
+                  " 2>&1 & pid=$!; j=" + (out / ".openfab-journal.jsonl").string() +
+                  "; for i in $(seq 300); do [ \"$(cat $j 2>/dev/null | wc -l)\" -ge 3 ] && break; sleep 0.05; done;"
+                  " kill -INT $pid; wait $pid");
+  if (fs::exists(out / "manifest.json")) GTEST_SKIP() << "render finished before the interrupt";
+  EXPECT_EQ(r.exitCode, 130) << r.output;
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::exists(out / ".openfab-journal.jsonl"));
+  for (const auto& e : fs::directory_iterator(out))  // no temporaries left that look like slices
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+
+  auto resumed = runCli("render " + fab + " -o " + out.string() + " --resume");
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("resumed after slice"), std::string::npos) << resumed.output;
+  ASSERT_EQ(runCli("render -q " + fab + " -o " + (dir / "full").string()).exitCode, 0);
+  int compared = 0;
+  for (const auto& e : fs::directory_iterator(dir / "full")) {
+    if (e.path().extension() != ".png") continue;
+    ASSERT_EQ(readText(e.path()), readText(out / e.path().filename())) << e.path();
+    ++compared;
+  }
+  EXPECT_EQ(compared, 600);
+}
+
+TEST(Cli, InfoPrintsObjectsBoundsAndCounts) {
+  auto r = runCli("info " + kSamples + "/default.fab");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("object   core"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("slices   "), std::string::npos);
+  EXPECT_NE(r.output.find("voxels   "), std::string::npos);
+}
+
+TEST(Cli, OpenMeshIsReportedWithItsBoundaryEdges) {
+  const fs::path dir = freshDir("open");
+  writeText(dir / "w.fab", smallWorld("stanford-bunny.obj"));
+  auto r = runCli("info " + (dir / "w.fab").string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("boundary edges"), std::string::npos) << r.output;
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"render", "info"}) {
+    auto r = runCli(std::string(sub) + " --help");
+    EXPECT_EQ(r.exitCode, 0) << sub;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace openfab::testing

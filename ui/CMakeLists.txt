@@ -1,0 +1,1 @@
+# Qt6 widgets and VTK views of OpenFab Studio.
