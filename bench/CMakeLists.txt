@@ -1,2 +1,2 @@
-# Benchmarks write JSON reports (see bench/README.md); they are never timed
-# unit tests.
+add_subdirectory(render)
+add_subdirectory(gpu)

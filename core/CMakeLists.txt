@@ -5,9 +5,10 @@ add_subdirectory(world)     # fab world: printer, materials, shapes, objects
 add_subdirectory(geometry)  # meshes, mesh files, transforms, mesh checks
 add_subdirectory(voxel)     # solid voxelization by the parity rule
 add_subdirectory(dither)    # mixtures to one material per voxel
+add_subdirectory(gpu)       # Vulkan compute runtime, OpenFL stdlib reference
 add_subdirectory(engine)    # slab streaming, working sets, stages
 add_subdirectory(output)    # output sinks: PNG slice stack, manifest
 
 # openfab_core: the whole engine as one link target for apps and tests.
 add_library(openfab_core INTERFACE)
-target_link_libraries(openfab_core INTERFACE openfab_common openfab_world openfab_geometry openfab_voxel openfab_dither openfab_engine openfab_output)
+target_link_libraries(openfab_core INTERFACE openfab_common openfab_world openfab_geometry openfab_voxel openfab_dither openfab_engine openfab_output openfab_gpu_reference openfab_gpu)

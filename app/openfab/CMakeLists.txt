@@ -2,6 +2,7 @@ add_executable(openfab
   main.cpp
   cli_support.cpp
   render_command.cpp
-  info_command.cpp)
+  info_command.cpp
+  devices_command.cpp)
 openfab_target_defaults(openfab)
 target_link_libraries(openfab PRIVATE openfab_core CLI11::CLI11 TBB::tbb)

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/openfab/commands.h"
+#include "app/openfab/devices_command.h"
 #include "core/common/error.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "openfab 0.1.0");
   openfab::cli::addRenderCommand(app);
   openfab::cli::addInfoCommand(app);
+  openfab::cli::addDevicesCommand(app);
   try {
     app.parse(argc, argv);
     return 0;

@@ -38,3 +38,18 @@ void MixtureGrid::setSingle(std::size_t v, MaterialSlot material) {
 }
 
 }  // namespace openfab::engine
+
+namespace openfab::engine {
+
+void MixtureGrid::fillSingle(std::size_t begin, std::size_t end, MaterialSlot material) {
+  if (capacity_ == 1) {
+    // Dense runs: three straight fills the compiler turns into memset-like loops.
+    std::fill(slots_.begin() + begin, slots_.begin() + end, material);
+    std::fill(quantities_.begin() + begin, quantities_.begin() + end, 1.0f);
+    std::fill(count_.begin() + begin, count_.begin() + end, material ? 1 : 0);
+    return;
+  }
+  for (std::size_t v = begin; v < end; ++v) setSingle(v, material);
+}
+
+}  // namespace openfab::engine

@@ -42,8 +42,9 @@ class MixtureGrid {
   // the rest are normalised to sum to 1 (the voxel is completely filled);
   // an empty result leaves the voxel void.
   void set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities);
-  // Single-material shortcut.
+  // Single-material shortcuts: one voxel, or the run [begin, end).
   void setSingle(std::size_t v, MaterialSlot material);
+  void fillSingle(std::size_t begin, std::size_t end, MaterialSlot material);
 
  private:
   int capacity_ = 0;

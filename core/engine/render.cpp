@@ -17,7 +17,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kMaxSlabLayers = 64;
+// The slab working size planSlabs aims at when the budget allows.
+constexpr std::size_t kWorkingSetBytes = std::size_t(256) << 20;
 
 // An object of the working set, with its sweep over the z-sorted triangles.
 struct ActiveObject {
@@ -274,11 +275,14 @@ SlabPlan planSlabs(std::size_t budgetBytes, std::size_t bytesPerLayer, int layer
     throw InputError("--memory-budget", "a budget of " + std::to_string(budgetBytes >> 20) +
                                             " MB cannot hold one layer (needs about " +
                                             std::to_string((bytesPerLayer >> 20) + 1) + " MB)");
-  // Taller slabs than kMaxSlabLayers buy no throughput (layers are the unit
-  // of parallel work) but cost start-up time to allocate and touch.
-  plan.slabLayers = static_cast<int>(std::min<std::size_t>({budgetBytes / bytesPerLayer, std::size_t(layerCount),
-                                                            std::size_t(kMaxSlabLayers)}));
-  plan.slabLayers = std::max(plan.slabLayers, 1);
+  // Slabs aim at a fixed working size rather than the whole budget: beyond
+  // a few layers per thread, taller slabs buy no throughput (layers are the
+  // unit of parallel work) but cost time to allocate and touch, and a fixed
+  // size keeps memory flat whatever the print's footprint. The budget is
+  // the ceiling.
+  const std::size_t perThread = std::size_t(2) * std::max(threads, 1) * bytesPerLayer;
+  const std::size_t target = std::min(budgetBytes, std::max(kWorkingSetBytes, perThread));
+  plan.slabLayers = static_cast<int>(std::clamp<std::size_t>(target / bytesPerLayer, 1, std::max(layerCount, 1)));
   plan.firstSlabLayers = std::min(plan.slabLayers, std::max(2, threads));
   return plan;
 }

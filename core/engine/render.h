@@ -59,7 +59,8 @@ output::RenderStats render(const world::FabWorld& world, const RenderOptions& op
                            MemoryLedger* ledger = nullptr);
 
 // Plan of slab heights: the first slab is short so the first slice comes
-// out quickly, the rest are as tall as the budget allows.
+// out quickly; the rest hold a fixed working size (256 MB, or two layers per
+// thread if more), never more than the budget.
 struct SlabPlan {
   int firstSlabLayers = 1;
   int slabLayers = 1;

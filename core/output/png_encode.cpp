@@ -1,6 +1,7 @@
 #include "core/output/png_encode.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <stdexcept>
 #include <string>
@@ -36,9 +37,12 @@ std::vector<std::uint8_t> encodePng(const PngFormat& format, const PngRowSource&
                format.channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, format.compression);
-  // No filtering: slices are long runs of identical bytes, which deflate
-  // handles directly; filters cost more time than they save space.
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  // Slices are long runs of one colour. The Sub filter turns a run of RGB
+  // triples into a run of zero bytes, and zlib's run-length strategy then
+  // encodes it without hash-chain searches: several times faster than the
+  // default strategy at level 1, and files about as small.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, format.channels == 3 ? PNG_FILTER_SUB : PNG_FILTER_NONE);
+  png_set_compression_strategy(png, Z_RLE);
   png_write_info(png, info);
   const std::size_t rowBytes =
       format.bitDepth == 1 ? (std::size_t(format.width) + 7) / 8 : std::size_t(format.width) * format.channels;

@@ -1,0 +1,110 @@
+// Render benchmark (issue: foundation): the armadillo scaled to a height at
+// 300 DPI, voxelized and written as a PNG stack (or discarded, to measure
+// classification alone). Writes one JSON object; run once per size, since
+// peak RSS is per process (bench/render/run.sh runs the sizes).
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/common/atomic_file.h"
+#include "core/common/memory.h"
+#include "core/engine/render.h"
+#include "core/geometry/mesh_reader.h"
+#include "core/output/png_stack_sink.h"
+#include "core/world/transform.h"
+
+namespace {
+
+class DiscardSink final : public openfab::output::SliceSink {
+ public:
+  void begin(const openfab::output::PrintInfo&) override {}
+  void consume(std::span<const openfab::output::Slice> slices) override {
+    for (const auto& s : slices)
+      for (auto v : s.slots) occupied += v != 0;
+  }
+  void finish(const openfab::output::RenderStats&) override {}
+  std::int64_t occupied = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"OpenFab render benchmark"};
+  double heightIn = 3;
+  std::string mesh = std::string(OPENFAB_SOURCE_DIR) + "/samples/meshes/armadillo-closed-29k.obj";
+  std::string out = "/tmp/openfab-bench-slices";
+  std::string json;
+  bool discard = false;
+  int threads = 0;
+  app.add_option("--height-in", heightIn, "Print height in inches");
+  app.add_option("--mesh", mesh, "Mesh file");
+  app.add_option("--out", out, "Slice folder (removed afterwards)");
+  app.add_option("--json", json, "Write the result here (default: stdout)");
+  app.add_option("--threads", threads, "Threads (0: all)");
+  app.add_flag("--discard", discard, "Count voxels instead of writing PNGs (classification alone)");
+  CLI11_PARSE(app, argc, argv);
+
+  using namespace openfab;
+  world::FabWorld w;
+  w.printer.dpiX = w.printer.dpiY = 300;
+  w.printer.layerThicknessMm = 25.4 / 300;
+  w.printer.buildVolumeMm = {400, 400, 400};
+  w.addMaterial(1, "white", {240, 240, 240});
+  const int shape = w.addShape("armadillo", geometry::readMeshFile(mesh), mesh);
+  world::Object o;
+  o.name = "armadillo";
+  o.shape = shape;
+  o.materialId = 1;
+  const nlohmann::json transform = {{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", heightIn * 25.4}, {"place_at", {200, 200}}};
+  o.transform = world::parseTransform(transform, *w.shapes[shape].mesh, world::JsonFields(nlohmann::json::object(), "bench"));
+  w.addObject(o);
+  w.validate();
+
+  engine::RenderOptions options;
+  options.threads = threads;
+  options.jobName = "armadillo";
+  MemoryLedger ledger;
+  output::RenderStats stats;
+  std::int64_t occupied = -1;
+  if (discard) {
+    DiscardSink sink;
+    stats = engine::render(w, options, sink, &ledger);
+    occupied = sink.occupied;
+  } else {
+    output::PngStackOptions png;
+    png.directory = out;
+    output::PngStackSink sink(png);
+    stats = engine::render(w, options, sink, &ledger);
+    std::filesystem::remove_all(out);
+  }
+  // CPU seconds of the whole process: throughput per core that does not
+  // depend on what else the machine is running.
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double cpuSeconds = usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec +
+                            usage.ru_stime.tv_usec * 1e-6;
+  nlohmann::json result = {{"benchmark", discard ? "voxelize_classify" : "voxelize_png"},
+                           {"mesh", std::filesystem::path(mesh).filename().string()},
+                           {"height_in", heightIn},
+                           {"dpi", 300},
+                           {"threads", stats.threads},
+                           {"voxels", stats.voxelsProcessed},
+                           {"wall_seconds", stats.wallSeconds},
+                           {"voxels_per_second", stats.voxelsProcessed / stats.wallSeconds},
+                           {"voxels_per_second_per_thread", stats.voxelsProcessed / stats.wallSeconds / stats.threads},
+                           {"cpu_seconds", cpuSeconds},
+                           {"voxels_per_cpu_second", stats.voxelsProcessed / cpuSeconds},
+                           {"first_slice_seconds", stats.firstSliceSeconds},
+                           {"peak_engine_bytes", stats.peakEngineBytes},
+                           {"peak_rss_bytes", peakResidentBytes()}};
+  if (occupied >= 0) result["occupied_voxels"] = occupied;
+  if (json.empty()) std::printf("%s\n", result.dump(2).c_str());
+  else writeFileAtomically(json, result.dump(2) + "\n");
+  return 0;
+}

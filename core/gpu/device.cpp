@@ -1,0 +1,272 @@
+#include "core/gpu/device.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "core/gpu/dispatch_plan.h"
+#include "core/gpu/gpu_error.h"
+#include "core/gpu/vk_struct.h"
+
+namespace openfab::gpu {
+namespace {
+
+std::uint32_t computeQueueFamily(VkPhysicalDevice physical) {
+  std::uint32_t count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(count);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, families.data());
+  // A compute-only family is the asynchronous compute engine on discrete GPUs.
+  for (std::uint32_t i = 0; i < count; ++i)
+    if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) && !(families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT)) return i;
+  for (std::uint32_t i = 0; i < count; ++i)
+    if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) return i;
+  throw NoDeviceError("device has no compute queue");
+}
+
+// Host-visible and coherent is required (persistent mapping without
+// flushes); cached is preferred because results are read back on the CPU.
+std::uint32_t hostMemoryType(VkPhysicalDevice physical) {
+  VkPhysicalDeviceMemoryProperties memory;
+  vkGetPhysicalDeviceMemoryProperties(physical, &memory);
+  const VkMemoryPropertyFlags required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  std::uint32_t chosen = memory.memoryTypeCount;
+  for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+    VkMemoryPropertyFlags flags = memory.memoryTypes[i].propertyFlags;
+    if ((flags & required) != required) continue;
+    if (chosen == memory.memoryTypeCount || (flags & VK_MEMORY_PROPERTY_HOST_CACHED_BIT)) chosen = i;
+    if (flags & VK_MEMORY_PROPERTY_HOST_CACHED_BIT) break;
+  }
+  if (chosen == memory.memoryTypeCount) throw NoDeviceError("device has no host-visible coherent memory");
+  return chosen;
+}
+
+}  // namespace
+
+Device::Device(std::string_view selector) {
+  std::size_t chosen = chooseDevice(instance_.devices(), selector);
+  info_ = instance_.devices()[chosen];
+  physical_ = instance_.physicalDevice(chosen);
+  queueFamily_ = computeQueueFamily(physical_);
+  memoryType_ = hostMemoryType(physical_);
+
+  const float priority = 1.0f;
+  auto queueInfo = vkStruct<VkDeviceQueueCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO);
+  queueInfo.queueFamilyIndex = queueFamily_;
+  queueInfo.queueCount = 1;
+  queueInfo.pQueuePriorities = &priority;
+  auto deviceInfo = vkStruct<VkDeviceCreateInfo>(VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO);
+  deviceInfo.queueCreateInfoCount = 1;
+  deviceInfo.pQueueCreateInfos = &queueInfo;
+  checkVk(vkCreateDevice(physical_, &deviceInfo, nullptr, &device_), "vkCreateDevice");
+  try {
+    vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);
+    auto poolInfo = vkStruct<VkCommandPoolCreateInfo>(VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO);
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = queueFamily_;
+    checkVk(vkCreateCommandPool(device_, &poolInfo, nullptr, &commandPool_), "vkCreateCommandPool");
+    auto allocInfo = vkStruct<VkCommandBufferAllocateInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO);
+    allocInfo.commandPool = commandPool_;
+    allocInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    allocInfo.commandBufferCount = 1;
+    checkVk(vkAllocateCommandBuffers(device_, &allocInfo, &commands_), "vkAllocateCommandBuffers");
+    auto fenceInfo = vkStruct<VkFenceCreateInfo>(VK_STRUCTURE_TYPE_FENCE_CREATE_INFO);
+    checkVk(vkCreateFence(device_, &fenceInfo, nullptr, &fence_), "vkCreateFence");
+  } catch (...) {
+    vkDestroyCommandPool(device_, commandPool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+    throw;
+  }
+}
+
+Device::~Device() {
+  vkDeviceWaitIdle(device_);
+  pipelines_.clear();
+  vkDestroyDescriptorPool(device_, descriptorPool_, nullptr);
+  vkDestroyFence(device_, fence_, nullptr);
+  vkDestroyCommandPool(device_, commandPool_, nullptr);
+  vkDestroyDevice(device_, nullptr);
+}
+
+Buffer Device::createBuffer(std::size_t bytes) {
+  // Vulkan forbids empty buffers; a minimal one keeps callers simple.
+  const VkDeviceSize size = std::max<VkDeviceSize>(bytes, 16);
+  auto info = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
+  info.size = size;
+  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
+               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  checkVk(vkCreateBuffer(device_, &info, nullptr, &buffer), "vkCreateBuffer");
+  VkMemoryRequirements needs;
+  vkGetBufferMemoryRequirements(device_, buffer, &needs);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  void* mapped = nullptr;
+  try {
+    if (!(needs.memoryTypeBits & (1u << memoryType_)))
+      throw GpuError("buffer memory cannot be host-visible on " + info_.name);
+    auto alloc = vkStruct<VkMemoryAllocateInfo>(VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO);
+    alloc.allocationSize = needs.size;
+    alloc.memoryTypeIndex = memoryType_;
+    VkResult result = vkAllocateMemory(device_, &alloc, nullptr, &memory);
+    if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+      throw OutOfMemoryError("out of GPU memory allocating a buffer of " + std::to_string(bytes) + " bytes on " +
+                             info_.name);
+    checkVk(result, "vkAllocateMemory");
+    checkVk(vkBindBufferMemory(device_, buffer, memory, 0), "vkBindBufferMemory");
+    checkVk(vkMapMemory(device_, memory, 0, VK_WHOLE_SIZE, 0, &mapped), "vkMapMemory");
+  } catch (...) {
+    vkFreeMemory(device_, memory, nullptr);
+    vkDestroyBuffer(device_, buffer, nullptr);
+    throw;
+  }
+  std::memset(mapped, 0, bytes);
+  return Buffer(device_, buffer, memory, mapped, bytes, lost_);
+}
+
+std::shared_ptr<const ComputePipeline> Device::pipeline(const PipelineDescription& description) {
+  std::string key = description.cacheKey();
+  std::lock_guard lock(pipelineMutex_);
+  auto found = pipelines_.find(key);
+  if (found != pipelines_.end()) return found->second;
+  auto built = std::make_shared<const ComputePipeline>(device_, description);
+  pipelines_.emplace(std::move(key), built);
+  return built;
+}
+
+void Device::checkBindings(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
+                           std::uint64_t elementCount) const {
+  const auto& kinds = pipeline.bindings();
+  std::vector<bool> bound(kinds.size(), false);
+  for (const BufferBinding& b : bindings) {
+    if (b.binding >= kinds.size() || bound[b.binding] || b.buffer == nullptr)
+      throw std::invalid_argument("binding " + std::to_string(b.binding) + " is unknown, repeated or null");
+    bound[b.binding] = true;
+    const bool uniform = kinds[b.binding] == BindingKind::Uniform;
+    if (b.elementBytes > 0) {
+      if (uniform) throw std::invalid_argument("uniform binding " + std::to_string(b.binding) + " cannot be per element");
+      if (b.buffer->size() < elementCount * b.elementBytes)
+        throw std::invalid_argument("binding " + std::to_string(b.binding) + " holds fewer than " +
+                                    std::to_string(elementCount) + " elements");
+    } else if (b.buffer->size() > (uniform ? info_.maxUniformBufferRange : info_.maxStorageBufferRange)) {
+      throw GpuError("binding " + std::to_string(b.binding) + " of " + std::to_string(b.buffer->size()) +
+                     " bytes exceeds the device's " + (uniform ? "maxUniformBufferRange" : "maxStorageBufferRange"));
+    }
+  }
+  if (std::find(bound.begin(), bound.end(), false) != bound.end())
+    throw std::invalid_argument("every binding of the pipeline must be bound");
+}
+
+void Device::reserveDescriptorSets(std::uint32_t sets, std::uint32_t uniforms, std::uint32_t storages) {
+  if (descriptorPool_ != VK_NULL_HANDLE && sets <= poolSets_ && uniforms <= poolUniforms_ && storages <= poolStorages_) {
+    checkVk(vkResetDescriptorPool(device_, descriptorPool_, 0), "vkResetDescriptorPool");
+    return;
+  }
+  vkDestroyDescriptorPool(device_, descriptorPool_, nullptr);
+  descriptorPool_ = VK_NULL_HANDLE;
+  // Grow geometrically so a sequence of larger dispatches rebuilds rarely.
+  poolSets_ = std::max(sets, 2 * poolSets_);
+  poolUniforms_ = std::max({uniforms, 2 * poolUniforms_, 1u});
+  poolStorages_ = std::max({storages, 2 * poolStorages_, 1u});
+  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, poolUniforms_},
+                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, poolStorages_}};
+  auto info = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
+  info.maxSets = poolSets_;
+  info.poolSizeCount = 2;
+  info.pPoolSizes = sizes;
+  checkVk(vkCreateDescriptorPool(device_, &info, nullptr, &descriptorPool_), "vkCreateDescriptorPool");
+}
+
+void Device::dispatch(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
+                      std::uint64_t elementCount, std::span<const std::byte> push) {
+  if (elementCount == 0) return;
+  checkBindings(pipeline, bindings, elementCount);
+  if (kDispatchHeaderBytes + push.size() != pipeline.pushConstantBytes())
+    throw std::invalid_argument("push constants must be " +
+                                std::to_string(pipeline.pushConstantBytes() - kDispatchHeaderBytes) + " bytes");
+  if (elementCount > 0xffffffffull) throw GpuError("a dispatch is limited to 2^32 - 1 elements");
+
+  std::vector<std::uint32_t> elementBytes;
+  for (const BufferBinding& b : bindings) elementBytes.push_back(b.elementBytes);
+  const DispatchLimits limits{info_.maxStorageBufferRange, info_.minStorageBufferOffsetAlignment,
+                              info_.maxComputeWorkGroupCount[0]};
+  const std::vector<DispatchChunk> chunks = planDispatch(elementCount, pipeline.localSize(), elementBytes, limits);
+
+  std::lock_guard lock(dispatchMutex_);
+  if (lost_->load()) throw GpuError("the device " + info_.name + " is unusable after an earlier dispatch timed out");
+  const auto chunkCount = std::uint32_t(chunks.size());
+  std::uint32_t uniforms = 0;
+  for (const BufferBinding& b : bindings) uniforms += pipeline.bindings()[b.binding] == BindingKind::Uniform;
+  const auto storages = std::uint32_t(bindings.size()) - uniforms;
+  reserveDescriptorSets(chunkCount, uniforms * chunkCount, storages * chunkCount);
+
+  std::vector<VkDescriptorSetLayout> layouts(chunkCount, pipeline.setLayout());
+  std::vector<VkDescriptorSet> sets(chunkCount);
+  auto allocInfo = vkStruct<VkDescriptorSetAllocateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO);
+  allocInfo.descriptorPool = descriptorPool_;
+  allocInfo.descriptorSetCount = chunkCount;
+  allocInfo.pSetLayouts = layouts.data();
+  checkVk(vkAllocateDescriptorSets(device_, &allocInfo, sets.data()), "vkAllocateDescriptorSets");
+
+  std::vector<VkDescriptorBufferInfo> infos;
+  infos.reserve(std::size_t(chunkCount) * bindings.size());
+  std::vector<VkWriteDescriptorSet> writes;
+  for (std::uint32_t c = 0; c < chunkCount; ++c) {
+    for (const BufferBinding& b : bindings) {
+      if (b.elementBytes > 0)
+        infos.push_back({b.buffer->handle(), chunks[c].first * b.elementBytes,
+                         VkDeviceSize(chunks[c].count) * b.elementBytes});
+      else
+        infos.push_back({b.buffer->handle(), 0, VK_WHOLE_SIZE});
+      auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
+      write.dstSet = sets[c];
+      write.dstBinding = b.binding;
+      write.descriptorCount = 1;
+      write.descriptorType = pipeline.bindings()[b.binding] == BindingKind::Uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                                                     : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      write.pBufferInfo = &infos.back();
+      writes.push_back(write);
+    }
+  }
+  vkUpdateDescriptorSets(device_, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
+
+  checkVk(vkResetCommandBuffer(commands_, 0), "vkResetCommandBuffer");
+  auto begin = vkStruct<VkCommandBufferBeginInfo>(VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO);
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  checkVk(vkBeginCommandBuffer(commands_, &begin), "vkBeginCommandBuffer");
+  vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.handle());
+  std::vector<std::byte> pushData(pipeline.pushConstantBytes());
+  if (!push.empty()) std::memcpy(pushData.data() + kDispatchHeaderBytes, push.data(), push.size());
+  for (std::uint32_t c = 0; c < chunkCount; ++c) {
+    const std::uint32_t header[2] = {std::uint32_t(chunks[c].first), chunks[c].count};
+    std::memcpy(pushData.data(), header, sizeof header);
+    vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &sets[c], 0, nullptr);
+    vkCmdPushConstants(commands_, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, std::uint32_t(pushData.size()),
+                       pushData.data());
+    vkCmdDispatch(commands_, chunks[c].groups, 1, 1);
+  }
+  // Shader writes must be made visible to host reads of the mapped memory.
+  auto barrier = vkStruct<VkMemoryBarrier>(VK_STRUCTURE_TYPE_MEMORY_BARRIER);
+  barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  vkCmdPipelineBarrier(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0,
+                       nullptr, 0, nullptr);
+  checkVk(vkEndCommandBuffer(commands_), "vkEndCommandBuffer");
+
+  auto submit = vkStruct<VkSubmitInfo>(VK_STRUCTURE_TYPE_SUBMIT_INFO);
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &commands_;
+  checkVk(vkQueueSubmit(queue_, 1, &submit, fence_), "vkQueueSubmit");
+  const auto timeoutNs = std::uint64_t(std::chrono::nanoseconds(timeout_).count());
+  VkResult waited = vkWaitForFences(device_, 1, &fence_, VK_TRUE, timeoutNs);
+  if (waited == VK_TIMEOUT) {
+    lost_->store(true);
+    throw GpuError("a compute dispatch ran longer than " + std::to_string(timeout_.count()) +
+                   " ms on " + info_.name + " (runaway kernel?)");
+  }
+  checkVk(waited, "vkWaitForFences");
+  checkVk(vkResetFences(device_, 1, &fence_), "vkResetFences");
+}
+
+}  // namespace openfab::gpu

@@ -1,0 +1,92 @@
+#pragma once
+// One Vulkan logical device with a compute queue: buffers, cached compute
+// pipelines, and synchronous chunked dispatches. All methods are
+// thread-safe (one dispatch runs at a time; the driver parallelises within
+// it, e.g. lavapipe over all cores). Buffers and pipelines it hands out
+// must be released before the Device is destroyed.
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+#include <vulkan/vulkan.h>
+
+#include "core/gpu/buffer.h"
+#include "core/gpu/compute_pipeline.h"
+#include "core/gpu/device_info.h"
+#include "core/gpu/instance.h"
+
+namespace openfab::gpu {
+
+// A buffer bound to one binding of a dispatch. With elementBytes == 0 the
+// whole buffer is bound (uniforms, textures, tables: it must fit the
+// device's range limit); with elementBytes > 0 the buffer holds one record
+// of that size per dispatched element and each chunk binds its own slice.
+struct BufferBinding {
+  std::uint32_t binding = 0;
+  const Buffer* buffer = nullptr;
+  std::uint32_t elementBytes = 0;
+};
+
+class Device {
+ public:
+  // Opens the device chosen by chooseDevice(selector) (see device_info.h).
+  explicit Device(std::string_view selector = {});
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  const DeviceInfo& info() const { return info_; }
+
+  // Host-visible, coherent, persistently mapped; zero-filled.
+  Buffer createBuffer(std::size_t bytes);
+
+  // The pipeline for this exact description, built once and cached by content.
+  std::shared_ptr<const ComputePipeline> pipeline(const PipelineDescription& description);
+
+  // Runs `elementCount` invocations of `pipeline` (in chunks under the
+  // device limits, see dispatch_plan.h) and waits until their writes are
+  // visible to the host. `push` is the kernel's push-constant data after the
+  // 8-byte dispatch header. Throws GpuError on a timeout (a runaway kernel)
+  // or a lost device, std::invalid_argument when the bindings do not match
+  // the pipeline's layout or are too small (a bug in the caller).
+  void dispatch(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
+                std::uint64_t elementCount, std::span<const std::byte> push = {});
+
+  // Longest a dispatch may run before it is reported as a runaway.
+  void setDispatchTimeout(std::chrono::milliseconds timeout) { timeout_ = timeout; }
+
+ private:
+  void checkBindings(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
+                     std::uint64_t elementCount) const;
+  void reserveDescriptorSets(std::uint32_t sets, std::uint32_t uniforms, std::uint32_t storages);
+
+  Instance instance_;
+  DeviceInfo info_;
+  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  std::uint32_t queueFamily_ = 0;
+  std::uint32_t memoryType_ = 0;
+  VkCommandPool commandPool_ = VK_NULL_HANDLE;
+  VkCommandBuffer commands_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+  VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
+  std::uint32_t poolSets_ = 0, poolUniforms_ = 0, poolStorages_ = 0;
+  std::chrono::milliseconds timeout_{std::chrono::seconds(60)};
+  // A dispatch timed out: the queue may still run it, so the device refuses
+  // work and buffers wait for it before freeing their memory.
+  std::shared_ptr<std::atomic<bool>> lost_ = std::make_shared<std::atomic<bool>>(false);
+
+  std::mutex pipelineMutex_;
+  std::unordered_map<std::string, std::shared_ptr<const ComputePipeline>> pipelines_;
+  std::mutex dispatchMutex_;  // guards the queue, command buffer, fence and descriptor pool
+};
+
+}  // namespace openfab::gpu

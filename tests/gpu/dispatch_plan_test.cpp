@@ -1,0 +1,61 @@
+#include "core/gpu/dispatch_plan.h"
+
+#include <gtest/gtest.h>
+
+#include "core/gpu/gpu_error.h"
+
+namespace openfab::gpu {
+namespace {
+
+// Chunks must tile [0, n) exactly, in order.
+void expectTiles(const std::vector<DispatchChunk>& chunks, std::uint64_t n, std::uint32_t localSize) {
+  std::uint64_t next = 0;
+  for (const DispatchChunk& c : chunks) {
+    EXPECT_EQ(c.first, next);
+    EXPECT_GT(c.count, 0u);
+    EXPECT_EQ(c.groups, (c.count + localSize - 1) / localSize);
+    next += c.count;
+  }
+  EXPECT_EQ(next, n);
+}
+
+TEST(DispatchPlan, FitsInOneChunkWhenSmall) {
+  const std::uint32_t bytes[] = {16};
+  auto chunks = planDispatch(1000, 64, bytes, {1u << 27, 16, 65535});
+  ASSERT_EQ(chunks.size(), 1u);
+  EXPECT_EQ(chunks[0].groups, 16u);
+  expectTiles(chunks, 1000, 64);
+}
+
+TEST(DispatchPlan, SplitsAtTheWorkgroupCountLimit) {
+  auto chunks = planDispatch(10 * 64 + 5, 64, {}, {1u << 27, 16, 4});
+  ASSERT_EQ(chunks.size(), 3u);
+  EXPECT_EQ(chunks[0].groups, 4u);
+  EXPECT_EQ(chunks[2].count, 2u * 64 + 5);
+  expectTiles(chunks, 10 * 64 + 5, 64);
+}
+
+TEST(DispatchPlan, SplitsAtTheStorageRangeWithAlignedOffsets) {
+  // 12-byte elements, 64-byte alignment: starts must be multiples of 16
+  // elements, and of the 8-wide workgroup.
+  const std::uint32_t bytes[] = {12, 4};
+  const DispatchLimits limits{1000, 64, 65535};
+  auto chunks = planDispatch(500, 8, bytes, limits);
+  expectTiles(chunks, 500, 8);
+  for (const DispatchChunk& c : chunks) {
+    EXPECT_EQ(c.first * 12 % 64, 0u);
+    EXPECT_EQ(c.first * 4 % 64, 0u);
+    EXPECT_LE(std::uint64_t(c.count) * 12, limits.maxStorageBufferRange);
+  }
+  EXPECT_EQ(chunks[0].count, 80u);  // 83 fit in 1000 bytes; 80 is the largest multiple of 16
+}
+
+TEST(DispatchPlan, EmptyDispatchHasNoChunks) { EXPECT_TRUE(planDispatch(0, 64, {}, {1u << 27, 16, 65535}).empty()); }
+
+TEST(DispatchPlan, RejectsElementsThatCannotFit) {
+  const std::uint32_t bytes[] = {4096};
+  EXPECT_THROW(planDispatch(10, 64, bytes, {1u << 16, 16, 65535}), GpuError);
+}
+
+}  // namespace
+}  // namespace openfab::gpu

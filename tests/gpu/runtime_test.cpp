@@ -1,0 +1,171 @@
+// The Vulkan runtime on the test device (lavapipe in CI): chunked
+// dispatches across the workgroup-count and storage-range limits, push
+// constants and uniforms, the pipeline cache, and its errors.
+#include <cstring>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "core/common/error.h"
+#include "core/gpu/glsl_compiler.h"
+#include "core/gpu/gpu_error.h"
+#include "tests/gpu/gpu_harness.h"
+
+namespace openfab::gpu {
+namespace {
+
+using test::testDevice;
+
+// Writes every element's global index (and a scaled copy) so gaps,
+// overlaps and wrong chunk bases all show up.
+const char* kIndexKernel = R"(#version 450
+#extension GL_GOOGLE_include_directive : require
+#define OFL_DISPATCH_PUSH_FIELDS uint salt;
+#include "openfl/dispatch.glsl"
+layout(std140, binding = 0) uniform Params { uint scale; } params;
+layout(std430, binding = 1) writeonly buffer Out { uvec4 outputs[]; };
+void main() {
+  if (!ofl_dispatch_active()) return;
+  uint e = ofl_dispatch_element();
+  outputs[ofl_dispatch_local()] = uvec4(e, e * params.scale, ofl_dispatch.salt, ofl_dispatch.count);
+}
+)";
+
+PipelineDescription indexPipeline(std::uint32_t localSize) {
+  PipelineDescription d;
+  d.spirv = compileGlslCompute(kIndexKernel, standardShaderDir());
+  d.bindings = {BindingKind::Uniform, BindingKind::Storage};
+  d.pushConstantBytes = kDispatchHeaderBytes + sizeof(std::uint32_t);
+  d.localSize = localSize;
+  return d;
+}
+
+// Dispatches the index kernel over n elements and checks every output.
+void runIndexKernel(std::uint64_t n, std::uint32_t localSize) {
+  Device& device = testDevice();
+  auto pipeline = device.pipeline(indexPipeline(localSize));
+  Buffer params = device.createBuffer(16);
+  const std::uint32_t scale = 3;
+  std::memcpy(params.bytes().data(), &scale, sizeof scale);
+  Buffer out = device.createBuffer(n * sizeof(glm::uvec4));
+  const BufferBinding bindings[] = {{0, &params, 0}, {1, &out, sizeof(glm::uvec4)}};
+  const std::uint32_t salt = 0xabcdu;
+  device.dispatch(*pipeline, bindings, n, std::as_bytes(std::span(&salt, 1)));
+  auto results = out.as<const glm::uvec4>();
+  std::uint64_t bad = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const glm::uvec4 r = results[i];
+    if (r.x != std::uint32_t(i) || r.y != std::uint32_t(i) * scale || r.z != salt || r.w == 0) {
+      if (++bad <= 3) ADD_FAILURE() << "element " << i << " holds " << r.x << " " << r.y << " " << r.z;
+    }
+  }
+  EXPECT_EQ(bad, 0u);
+}
+
+TEST(Runtime, OpensADeviceWithComputeLimits) {
+  const DeviceInfo& info = testDevice().info();
+  EXPECT_TRUE(info.usable());
+  EXPECT_GE(info.maxComputeWorkGroupCount[0], 65535u);
+  EXPECT_GE(info.maxStorageBufferRange, 1u << 27);
+}
+
+TEST(Runtime, SmallDispatchWithPartialWorkgroup) { runIndexKernel(1000, 64); }
+
+TEST(Runtime, ChunksPastTheWorkgroupCountLimit) {
+  const std::uint32_t localSize = 32;
+  runIndexKernel(std::uint64_t(testDevice().info().maxComputeWorkGroupCount[0]) * localSize + 777, localSize);
+}
+
+TEST(Runtime, ChunksPastTheStorageBufferRange) {
+  const std::uint64_t range = testDevice().info().maxStorageBufferRange;
+  if (range > (1ull << 28)) GTEST_SKIP() << "maxStorageBufferRange " << range << " too large to exceed in a test";
+  runIndexKernel(range / sizeof(glm::uvec4) + 4321, 256);
+}
+
+TEST(Runtime, ConcurrentDispatchesFromSeveralThreads) {
+  // The engine thread and others may share one device; each dispatch must
+  // see only its own buffers.
+  std::vector<std::thread> threads;
+  for (std::uint32_t t = 0; t < 4; ++t)
+    threads.emplace_back([t] { runIndexKernel(100000 + t * 777, 64 << (t % 3)); });
+  for (auto& thread : threads) thread.join();
+}
+
+TEST(Runtime, PipelinesAreCachedByContent) {
+  Device& device = testDevice();
+  auto a = device.pipeline(indexPipeline(64));
+  auto b = device.pipeline(indexPipeline(64));
+  auto c = device.pipeline(indexPipeline(128));
+  EXPECT_EQ(a.get(), b.get());
+  EXPECT_NE(a.get(), c.get());
+  EXPECT_EQ(c->localSize(), 128u);
+}
+
+TEST(Runtime, MismatchedBindingsAreRejected) {
+  Device& device = testDevice();
+  auto pipeline = device.pipeline(indexPipeline(64));
+  Buffer small = device.createBuffer(64);
+  const std::uint32_t salt = 0;
+  const auto push = std::as_bytes(std::span(&salt, 1));
+  const BufferBinding onlyOne[] = {{1, &small, sizeof(glm::uvec4)}};
+  EXPECT_THROW(device.dispatch(*pipeline, onlyOne, 4, push), std::invalid_argument);
+  const BufferBinding tooSmall[] = {{0, &small, 0}, {1, &small, sizeof(glm::uvec4)}};
+  EXPECT_THROW(device.dispatch(*pipeline, tooSmall, 100, push), std::invalid_argument);
+  const BufferBinding fine[] = {{0, &small, 0}, {1, &small, sizeof(glm::uvec4)}};
+  EXPECT_THROW(device.dispatch(*pipeline, fine, 4), std::invalid_argument);  // push constants missing
+}
+
+TEST(Runtime, ShaderErrorsNameTheLine) {
+  const std::string source = "#version 450\nlayout(local_size_x = 1) in;\nvoid main() {\n  float x = undefinedThing;\n}\n";
+  try {
+    compileGlslCompute(source, standardShaderDir(), "broken.comp");
+    FAIL() << "compiled";
+  } catch (const ShaderBuildError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.comp:4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("undefinedThing"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(compileGlslCompute("#version 450\n#extension GL_GOOGLE_include_directive : require\n"
+                                  "#include \"openfl/missing.glsl\"\nvoid main() {}\n",
+                                  standardShaderDir()),
+               ShaderBuildError);
+}
+
+TEST(Runtime, UnknownDeviceIsAnInputError) {
+  try {
+    Device device("no-such-device-name");
+    FAIL() << "opened " << device.info().name;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "--device");
+    EXPECT_NE(e.problem().find(testDevice().info().name), std::string::npos) << e.what();
+  }
+}
+
+TEST(Runtime, RunawayDispatchTimesOut) {
+  // Its own device: a timed-out device refuses further work. lavapipe caps
+  // loop trip counts itself, so the long-running work is a huge dispatch:
+  // 2^27 invocations take far longer than the 1 ms allowed.
+  Device device(std::to_string(testDevice().info().index));
+  PipelineDescription d;
+  d.spirv = compileGlslCompute(R"(#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "openfl/dispatch.glsl"
+#include "openfl/hash.glsl"
+layout(std430, binding = 0) buffer Out { uint outputs[]; };
+void main() {
+  uint h = ofl_hash(ofl_dispatch_element());
+  if (h == 0u) outputs[0] = ofl_dispatch_element();
+}
+)",
+                               standardShaderDir());
+  d.bindings = {BindingKind::Storage};
+  auto pipeline = device.pipeline(d);
+  Buffer out = device.createBuffer(sizeof(std::uint32_t));
+  const BufferBinding bindings[] = {{0, &out, 0}};
+  device.setDispatchTimeout(std::chrono::milliseconds(1));
+  EXPECT_THROW(device.dispatch(*pipeline, bindings, 1ull << 27), GpuError);
+  EXPECT_THROW(device.dispatch(*pipeline, bindings, 1), GpuError);
+}
+
+}  // namespace
+}  // namespace openfab::gpu
