@@ -1,2 +1,8 @@
+# Benchmarks write JSON reports (see bench/README.md); they are never timed
+# unit tests.
 add_subdirectory(render)
 add_subdirectory(gpu)
+add_subdirectory(dither)
+add_subdirectory(export)
+add_subdirectory(openfl)
+add_subdirectory(studio)   # Studio edit-to-slice latency (when the Studio is built)

@@ -4,11 +4,20 @@ add_subdirectory(common)    # errors, atomic files, hashing, memory accounting
 add_subdirectory(world)     # fab world: printer, materials, shapes, objects
 add_subdirectory(geometry)  # meshes, mesh files, transforms, mesh checks
 add_subdirectory(voxel)     # solid voxelization by the parity rule
+add_subdirectory(openfl)    # fablet language: OpenFL to GLSL to SPIR-V, fablet cache
+add_subdirectory(support)   # support material below overhangs
 add_subdirectory(dither)    # mixtures to one material per voxel
+add_subdirectory(material)  # property fields: control features, regulated sum
+add_subdirectory(fea)       # voxel linear elasticity, tensile tests
+add_subdirectory(tiles)     # tile libraries, tile dithering, mask images
 add_subdirectory(gpu)       # Vulkan compute runtime, OpenFL stdlib reference
 add_subdirectory(engine)    # slab streaming, working sets, stages
 add_subdirectory(output)    # output sinks: PNG slice stack, manifest
+add_subdirectory(export)    # printer profiles, exporters: masks, SL1, meshes, 3MF
 
 # openfab_core: the whole engine as one link target for apps and tests.
 add_library(openfab_core INTERFACE)
-target_link_libraries(openfab_core INTERFACE openfab_common openfab_world openfab_geometry openfab_voxel openfab_dither openfab_engine openfab_output openfab_gpu_reference openfab_gpu)
+target_link_libraries(openfab_core INTERFACE
+  openfab_common openfab_world openfab_geometry openfab_voxel openfab_openfl
+  openfab_support openfab_dither openfab_material openfab_fea openfab_tiles openfab_engine openfab_output openfab_export
+  openfab_gpu_reference openfab_gpu)

@@ -3,6 +3,9 @@ add_executable(openfab
   cli_support.cpp
   render_command.cpp
   info_command.cpp
-  devices_command.cpp)
+  devices_command.cpp
+  export_command.cpp
+  tiles_command.cpp
+  compile_command.cpp)
 openfab_target_defaults(openfab)
 target_link_libraries(openfab PRIVATE openfab_core CLI11::CLI11 TBB::tbb)

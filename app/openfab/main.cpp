@@ -7,7 +7,10 @@
 #include <CLI/CLI.hpp>
 
 #include "app/openfab/commands.h"
+#include "app/openfab/compile_command.h"
 #include "app/openfab/devices_command.h"
+#include "app/openfab/export_command.h"
+#include "app/openfab/tiles_command.h"
 #include "core/common/error.h"
 
 int main(int argc, char** argv) {
@@ -16,7 +19,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "openfab 0.1.0");
   openfab::cli::addRenderCommand(app);
   openfab::cli::addInfoCommand(app);
+  openfab::cli::addCompileCommand(app);
   openfab::cli::addDevicesCommand(app);
+  openfab::cli::addExportCommand(app);
+  openfab::cli::addTilesCommand(app);
   try {
     app.parse(argc, argv);
     return 0;

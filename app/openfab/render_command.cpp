@@ -11,6 +11,7 @@
 #include "core/common/checksum.h"
 #include "core/common/error.h"
 #include "core/engine/render.h"
+#include "core/material/standard_stages.h"
 #include "core/output/png_stack_sink.h"
 #include "core/world/world_file.h"
 
@@ -26,6 +27,7 @@ struct RenderArgs {
   double budgetMb = 1024;
   bool quiet = false;
   bool resume = false;
+  bool noSupport = false;
 };
 
 // "A:B" (1-based, inclusive, either end optional) -> 0-based layers.
@@ -94,7 +96,9 @@ void runRender(const RenderArgs& args) {
   options.memoryBudgetBytes = static_cast<std::size_t>(args.budgetMb * 1024 * 1024);
   options.layers = parseSlices(args.slices);
   options.dither = args.dither;
+  if (args.noSupport) options.support = false;
   options.threads = args.threads;
+  options.stages = material::makeStandardStage;
   options.cancel = &interruptToken();
   options.jobName = std::filesystem::path(args.world).stem().string();
   ProgressPrinter printer;
@@ -105,7 +109,7 @@ void runRender(const RenderArgs& args) {
   png.resume = args.resume;
   const std::string text = fileText(args.world);
   // The key covers everything that changes the slices' bytes.
-  const std::string keyText = text + "\n" + args.dither + "\n" + args.slices;
+  const std::string keyText = text + "\n" + args.dither + "\n" + args.slices + (args.noSupport ? "\nno-support" : "");
   png.renderKey = crc32Hex(crc32Of({reinterpret_cast<const std::uint8_t*>(keyText.data()), keyText.size()}));
   output::PngStackSink sink(png);
 
@@ -136,6 +140,7 @@ void addRenderCommand(CLI::App& app) {
   sub->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   sub->add_option("--memory-budget", args->budgetMb, "Memory budget for slab data, in MB")->capture_default_str();
   sub->add_option("--dither", args->dither, "Dither method (default: the world's render.dither)");
+  sub->add_flag("--no-support", args->noSupport, "No support material, whatever the world says");
   sub->add_flag("--resume", args->resume, "Continue after the last complete slice of an interrupted render");
   sub->add_flag("-q,--quiet", args->quiet, "No progress or summary on stderr");
   sub->callback([args] { runRender(*args); });

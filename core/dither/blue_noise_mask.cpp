@@ -1,5 +1,6 @@
 #include "core/dither/blue_noise_mask.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -19,32 +20,48 @@ constexpr std::uint32_t kFormatVersion = 1;
 constexpr double kSigma = 1.5;  // Ulichney's recommended filter width
 constexpr int kRadius = 3;      // 2*sigma: further taps change nothing visible
 
-// Gaussian "energy" of the ones of a binary pattern on the torus.
-class EnergyField {
+// The binary pattern of void-and-cluster with the Gaussian "energy" of its
+// ones on the torus. Two tournament trees keep the tightest cluster (the
+// one with the highest energy) and the largest void (the zero with the
+// lowest) at their roots; a toggle changes (2*radius+1)^3 energies and
+// updates their leaves, so each step costs ~343 log n instead of a scan of
+// all n cells (which made a 32^3 mask take ~10 s instead of a fraction).
+// Ties go to the lower index, as a left-to-right scan would.
+class VoidAndCluster {
  public:
-  explicit EnergyField(int size) : size_(size), energy_(std::size_t(size) * size * size, 0.0) {
+  explicit VoidAndCluster(int size)
+      : size_(size), n_(std::size_t(size) * size * size), bits_(n_, 0), energy_(n_, 0.0),
+        cluster_(2 * n_), hole_(2 * n_) {
     for (int dz = -kRadius; dz <= kRadius; ++dz)
       for (int dy = -kRadius; dy <= kRadius; ++dy)
         for (int dx = -kRadius; dx <= kRadius; ++dx)
           taps_.push_back({dx, dy, dz, std::exp(-(dx * dx + dy * dy + dz * dz) / (2 * kSigma * kSigma))});
+    for (std::size_t i = 0; i < n_; ++i) cluster_[n_ + i] = hole_[n_ + i] = std::uint32_t(i);
+    for (std::size_t t = n_ - 1; t >= 1; --t) pull(t);
   }
-  // Adds (sign +1) or removes (-1) a one at cell i.
-  void toggle(std::size_t i, double sign) {
+  bool bit(std::size_t i) const { return bits_[i]; }
+  std::size_t tightestCluster() const { return cluster_[1]; }
+  std::size_t largestVoid() const { return hole_[1]; }
+  void toggle(std::size_t i) {
+    bits_[i] ^= 1;
+    const double sign = bits_[i] ? 1 : -1;
     const int m = size_ - 1;
     const int x = int(i % size_), y = int((i / size_) % size_), z = int(i / (std::size_t(size_) * size_));
-    for (const Tap& t : taps_)
-      energy_[(std::size_t((z + t.dz) & m) * size_ + ((y + t.dy) & m)) * size_ + ((x + t.dx) & m)] += sign * t.w;
-  }
-  // Tightest cluster: the one with the highest energy. Largest void: the
-  // zero with the lowest. First index wins ties.
-  std::size_t extreme(const std::vector<char>& bits, char wanted, bool highest) const {
-    std::size_t best = 0;
-    bool found = false;
-    for (std::size_t i = 0; i < energy_.size(); ++i) {
-      if (bits[i] != wanted) continue;
-      if (!found || (highest ? energy_[i] > energy_[best] : energy_[i] < energy_[best])) best = i, found = true;
+    dirty_.clear();
+    for (const Tap& t : taps_) {
+      const std::size_t j = (std::size_t((z + t.dz) & m) * size_ + ((y + t.dy) & m)) * size_ + ((x + t.dx) & m);
+      energy_[j] += sign * t.w;
+      dirty_.push_back(std::uint32_t((n_ + j) / 2));
     }
-    return best;
+    // Pull each changed ancestor once per level: the taps' leaves come in
+    // runs of 7 consecutive cells, so ancestors merge after a few levels.
+    while (!dirty_.empty() && dirty_.front() >= 1) {
+      std::sort(dirty_.begin(), dirty_.end());
+      dirty_.erase(std::unique(dirty_.begin(), dirty_.end()), dirty_.end());
+      for (std::uint32_t t : dirty_) pull(t);
+      if (dirty_.front() == 1) break;
+      for (std::uint32_t& t : dirty_) t /= 2;
+    }
   }
 
  private:
@@ -52,9 +69,27 @@ class EnergyField {
     int dx, dy, dz;
     double w;
   };
+  // Tree node t holds the best cell of its subtree; leaves are n_ + i.
+  bool clusterBefore(std::uint32_t a, std::uint32_t b) const {
+    if (bits_[a] != bits_[b]) return bits_[a];
+    return bits_[a] && (energy_[a] > energy_[b] || (energy_[a] == energy_[b] && a < b));
+  }
+  bool holeBefore(std::uint32_t a, std::uint32_t b) const {
+    if (bits_[a] != bits_[b]) return !bits_[a];
+    return !bits_[a] && (energy_[a] < energy_[b] || (energy_[a] == energy_[b] && a < b));
+  }
+  void pull(std::size_t t) {
+    const std::uint32_t cl = cluster_[2 * t], cr = cluster_[2 * t + 1], hl = hole_[2 * t], hr = hole_[2 * t + 1];
+    cluster_[t] = clusterBefore(cr, cl) ? cr : cl;
+    hole_[t] = holeBefore(hr, hl) ? hr : hl;
+  }
   int size_;
-  std::vector<Tap> taps_;
+  std::size_t n_;
+  std::vector<char> bits_;
   std::vector<double> energy_;
+  std::vector<std::uint32_t> cluster_, hole_;
+  std::vector<Tap> taps_;
+  std::vector<std::uint32_t> dirty_;  // tree nodes to pull after a toggle
 };
 
 }  // namespace
@@ -69,41 +104,38 @@ BlueNoiseMask BlueNoiseMask::generate(int size) {
   const std::size_t n = std::size_t(size) * size * size;
   // Initial pattern: 10% ones at positions from a fixed-seed mt19937, whose
   // sequence the C++ standard fixes (unlike the distributions).
-  std::vector<char> initial(n, 0);
-  EnergyField field(size);
+  VoidAndCluster pattern(size);
   std::mt19937 rng(20130721u);
-  for (std::size_t placed = 0; placed < n / 10;) {
+  const std::size_t ones = n / 10;
+  for (std::size_t placed = 0; placed < ones;) {
     const std::size_t i = rng() % n;
-    if (!initial[i]) initial[i] = 1, field.toggle(i, 1), ++placed;
+    if (!pattern.bit(i)) pattern.toggle(i), ++placed;
   }
   // Relax: move the tightest cluster into the largest void until stable.
   for (std::size_t iter = 0; iter < n; ++iter) {
-    const std::size_t cluster = field.extreme(initial, 1, true);
-    initial[cluster] = 0;
-    field.toggle(cluster, -1);
-    const std::size_t hole = field.extreme(initial, 0, false);
-    initial[hole] = 1;
-    field.toggle(hole, 1);
+    const std::size_t cluster = pattern.tightestCluster();
+    pattern.toggle(cluster);
+    const std::size_t hole = pattern.largestVoid();
+    pattern.toggle(hole);
     if (hole == cluster) break;
   }
-  const std::size_t ones = n / 10;
   std::vector<std::uint32_t> rank(n, 0);
   // Phase 1: remove tightest clusters; ranks below the initial count.
   {
-    std::vector<char> bits = initial;
-    EnergyField e = field;
+    VoidAndCluster shrinking = pattern;
     for (std::size_t r = ones; r-- > 0;) {
-      const std::size_t c = e.extreme(bits, 1, true);
-      bits[c] = 0, e.toggle(c, -1), rank[c] = std::uint32_t(r);
+      const std::size_t c = shrinking.tightestCluster();
+      shrinking.toggle(c);
+      rank[c] = std::uint32_t(r);
     }
   }
   // Phases 2 and 3: fill largest voids. With a kernel of constant sum the
   // tightest cluster of zeros (Ulichney's phase 3) is the largest void of
   // ones, so one loop covers both.
-  std::vector<char> bits = initial;
   for (std::size_t r = ones; r < n; ++r) {
-    const std::size_t h = field.extreme(bits, 0, false);
-    bits[h] = 1, field.toggle(h, 1), rank[h] = std::uint32_t(r);
+    const std::size_t h = pattern.largestVoid();
+    pattern.toggle(h);
+    rank[h] = std::uint32_t(r);
   }
   return BlueNoiseMask(size, std::move(rank));
 }

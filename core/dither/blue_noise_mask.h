@@ -1,7 +1,7 @@
 #pragma once
 // A 3D blue-noise threshold mask made by Ulichney's void-and-cluster method
 // on a torus, so it tiles the print seamlessly. Generating the default
-// 32^3 mask takes about a second (bench/dither measures it), so it is made
+// 32^3 mask takes about 2 s on a loaded 2-core machine (bench/dither), so it is made
 // once per process and cached on disk, keyed by size and format version.
 #include <cstdint>
 #include <filesystem>

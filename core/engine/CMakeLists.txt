@@ -5,4 +5,4 @@ add_library(openfab_engine STATIC
   render.cpp)
 openfab_target_defaults(openfab_engine)
 target_link_libraries(openfab_engine
-  PUBLIC openfab_common openfab_world openfab_voxel openfab_dither TBB::tbb)
+  PUBLIC openfab_common openfab_world openfab_voxel openfab_dither openfab_support TBB::tbb)

@@ -13,6 +13,12 @@ MixtureGrid::MixtureGrid(std::size_t voxelCount, int capacity)
   assert(capacity >= 1 && capacity <= kMaxMaterialsPerVoxel);
 }
 
+void MixtureGrid::resize(std::size_t voxelCount) {
+  count_.resize(voxelCount, 0);
+  slots_.resize(voxelCount * capacity_, 0);
+  quantities_.resize(voxelCount * capacity_, 0.0f);
+}
+
 void MixtureGrid::clear(std::size_t begin, std::size_t end) { std::fill(count_.begin() + begin, count_.begin() + end, 0); }
 
 void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities) {

@@ -28,6 +28,9 @@ class MixtureGrid {
   int capacity() const { return capacity_; }
   static std::size_t bytesPerVoxel(int capacity) { return 1 + std::size_t(capacity) * 5; }
 
+  // Changes the number of voxels; shrinking keeps the allocation, so a
+  // grid made for the tallest slab serves shorter ones without reallocating.
+  void resize(std::size_t voxelCount);
   // Clears voxels [begin, end) to void.
   void clear(std::size_t begin, std::size_t end);
   // Number of (material, quantity) entries stored for voxel v.

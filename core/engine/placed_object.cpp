@@ -68,7 +68,7 @@ std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel
   for (int i = 0; i < static_cast<int>(world.objects.size()); ++i) {
     const auto& o = world.objects[i];
     const auto& mesh = *world.shapes[o.shape].mesh;
-    if (!o.materialId && !o.fablet && !mesh.fileMaterials.empty()) {
+    if (!o.materialId && !o.fablet && !o.graded && !mesh.fileMaterials.empty()) {
       // One solid per base material of the 3MF file.
       for (std::size_t m = 0; m < mesh.fileMaterials.size(); ++m) {
         Part part{i, o.fileMaterialMap.at(mesh.fileMaterials[m].name), {}, o.name + "/" + mesh.fileMaterials[m].name};

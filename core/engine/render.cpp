@@ -10,6 +10,7 @@
 
 #include "core/common/error.h"
 #include "core/dither/ditherer.h"
+#include "core/support/support_map.h"
 #include "core/voxel/parity_voxelizer.h"
 
 namespace openfab::engine {
@@ -97,6 +98,17 @@ class Renderer {
       throw InputError("--memory-budget", budgetMessage(scratch + bytesPerLayer));
     plan_ = planSlabs(options_.memoryBudgetBytes - scratch, bytesPerLayer, last - first + 1, threads);
 
+    // Support (thesis §6.1): the depth map is computed before streaming,
+    // since support below an overhang is printed long before the overhang.
+    const bool support = options_.support.value_or(world_.render.support) && world_.printer.supportMaterialId;
+    if (support) {
+      support_ = std::make_unique<support::SupportMap>(
+          world_, frame, support::ColumnWindow{slab_.originColumn, slab_.originColumn + slab_.columns, slab_.originRow,
+                                               slab_.originRow + slab_.rows});
+      supportSlot_ = static_cast<std::uint8_t>(world_.printer.slotOf(*world_.printer.supportMaterialId));
+      ledger_.add(support_->bytes());
+    }
+
     output::PrintInfo info;
     info.jobName = options_.jobName;
     info.printer = world_.printer;
@@ -107,6 +119,7 @@ class Renderer {
     info.lastLayer = last;
     info.originVoxel[0] = slab_.originColumn;
     info.originVoxel[1] = slab_.originRow;
+    if (support_) info.supportTops = support_->tops();
     sink_.begin(info);
     const int resumeAt = sink_.resumeFromLayer();
     if (resumeAt > first) first = std::min(resumeAt, last + 1);
@@ -132,6 +145,7 @@ class Renderer {
       const int height = std::min(done == 0 ? plan_.firstSlabLayers : plan_.slabLayers, last - layer + 1);
       slab_.firstLayer = layer;
       slab_.layers = height;
+      mixtures_.resize(layerVoxels * height);
       const int slabLast = layer + height - 1;
 
       // Working set: bring in objects the slab reaches, drop finished ones.
@@ -199,6 +213,11 @@ class Renderer {
     }
     ditherer_->ditherSlab(mixtures_, {slab_.columns, slab_.rows, slab_.layers, slab_.firstLayer},
                           std::span<std::uint8_t>(slots_.data(), layerVoxels * slab_.layers));
+    if (support_)
+      tbb::parallel_for(0, slab_.layers, [&](int z) {
+        support_->fillLayer(slab_.firstLayer + z, std::span<std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels),
+                            supportSlot_);
+      });
   }
 
   void voxelizeLayer(const std::vector<ActiveObject>& working, int z, LayerScratch& s,
@@ -240,6 +259,8 @@ class Renderer {
   SlabPlan plan_;
   int capacity_ = 1;
   std::unique_ptr<dither::Ditherer> ditherer_;
+  std::unique_ptr<support::SupportMap> support_;
+  std::uint8_t supportSlot_ = 0;
   MixtureGrid mixtures_;
   std::vector<std::uint8_t> slots_;
   tbb::enumerable_thread_specific<LayerScratch> scratch_;

@@ -38,6 +38,7 @@ struct RenderOptions {
   // 0-based inclusive layer range to render; all layers when unset.
   std::optional<std::pair<int, int>> layers;
   std::string dither;  // empty: the world's render.dither
+  std::optional<bool> support;  // unset: the world's render.support
   int threads = 0;     // 0: all hardware threads
   const CancelToken* cancel = nullptr;
   std::function<void(const Progress&)> progress;

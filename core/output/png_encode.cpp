@@ -44,8 +44,8 @@ std::vector<std::uint8_t> encodePng(const PngFormat& format, const PngRowSource&
   png_set_filter(png, PNG_FILTER_TYPE_BASE, format.channels == 3 ? PNG_FILTER_SUB : PNG_FILTER_NONE);
   png_set_compression_strategy(png, Z_RLE);
   png_write_info(png, info);
-  const std::size_t rowBytes =
-      format.bitDepth == 1 ? (std::size_t(format.width) + 7) / 8 : std::size_t(format.width) * format.channels;
+  const std::size_t rowBytes = format.bitDepth == 1 ? (std::size_t(format.width) + 7) / 8
+                                                     : std::size_t(format.width) * format.channels * (format.bitDepth / 8);
   std::vector<std::uint8_t> row(rowBytes);
   for (int y = 0; y < format.height; ++y) {
     rows(y, row.data());

@@ -12,6 +12,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/checksum.h"
 #include "core/common/error.h"
+#include "core/output/render_stats_json.h"
 
 namespace openfab::output {
 namespace {
@@ -54,6 +55,7 @@ void PngStackSink::removeStaleOutputs() const {
   }
   std::filesystem::remove(manifestFile(), ec);
   std::filesystem::remove(journalFile(), ec);
+  std::filesystem::remove(supportMapFile(), ec);
 }
 
 void PngStackSink::readJournal() {
@@ -110,6 +112,25 @@ void PngStackSink::begin(const PrintInfo& info) {
   for (const Done& d : done_)
     journal += nlohmann::json{{"layer", d.layer}, {"crc32", d.crc}, {"counts", d.counts}}.dump() + "\n";
   writeFileAtomically(journalFile(), journal, Durable::no);
+  writeSupportMap();
+}
+
+void PngStackSink::writeSupportMap() {
+  supportCrc_.clear();
+  if (info_.supportTops.empty()) return;
+  // 16-bit height map: the number of layers of material in each column's
+  // shadow (top layer + 1), 0 where nothing is above the plate.
+  PngFormat format{info_.width, info_.height, 1, 16, options_.compression};
+  const auto bytes = encodePng(format, [&](int row, std::uint8_t* out) {
+    const std::int32_t* tops = info_.supportTops.data() + std::size_t(row) * info_.width;
+    for (int x = 0; x < info_.width; ++x) {
+      const auto v = static_cast<std::uint16_t>(std::clamp(tops[x] + 1, 0, 65535));
+      out[2 * x] = static_cast<std::uint8_t>(v >> 8);
+      out[2 * x + 1] = static_cast<std::uint8_t>(v & 0xff);
+    }
+  });
+  supportCrc_ = crc32Hex(crc32Of(bytes));
+  writeFileAtomically(supportMapFile(), bytes, Durable::no);
 }
 
 void PngStackSink::consume(std::span<const Slice> slices) {
@@ -176,13 +197,12 @@ void PngStackSink::finish(const RenderStats& stats) {
                               {"voxels", totals[s]}});
   }
   m["slice_count"] = done_.size();
+  if (!supportCrc_.empty())
+    m["support_map"] = {{"name", supportMapFile().filename().string()},
+                        {"crc32", supportCrc_},
+                        {"meaning", "16-bit gray: layers up to the highest populated voxel of each column"}};
   m["files"] = files;
-  m["stats"] = {{"voxels", stats.voxelsProcessed},
-                {"wall_seconds", stats.wallSeconds},
-                {"first_slice_seconds", stats.firstSliceSeconds},
-                {"peak_engine_bytes", stats.peakEngineBytes},
-                {"peak_resident_bytes", stats.peakResidentBytes},
-                {"threads", stats.threads}};
+  m["stats"] = toJson(stats);
   writeFileAtomically(manifestFile(), m.dump(2) + "\n", Durable::yes);
   std::error_code ec;
   std::filesystem::remove(journalFile(), ec);

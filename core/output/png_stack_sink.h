@@ -37,6 +37,7 @@ class PngStackSink final : public SliceSink {
 
   std::filesystem::path sliceFile(int layer) const;
   std::filesystem::path manifestFile() const { return options_.directory / "manifest.json"; }
+  std::filesystem::path supportMapFile() const { return options_.directory / (info_.jobName + "_support.png"); }
   std::filesystem::path journalFile() const { return options_.directory / ".openfab-journal.jsonl"; }
 
  private:
@@ -46,6 +47,7 @@ class PngStackSink final : public SliceSink {
     std::vector<std::int64_t> counts;  // per palette slot
   };
   void removeStaleOutputs() const;
+  void writeSupportMap();
   void readJournal();
   std::string journalHeader() const;
 
@@ -54,6 +56,7 @@ class PngStackSink final : public SliceSink {
   std::vector<std::array<std::uint8_t, 3>> palette_;  // slot -> RGB
   std::vector<Done> done_;
   int resumeLayer_ = -1;
+  std::string supportCrc_;
 };
 
 }  // namespace openfab::output

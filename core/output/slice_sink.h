@@ -24,6 +24,9 @@ struct PrintInfo {
   int firstLayer = 0;          // first layer rendered (0-based; --slices)
   int lastLayer = 0;           // last layer rendered, inclusive
   std::int64_t originVoxel[3] = {0, 0, 0};  // slice (0,0) in build-volume voxels
+  // Support depth map, width x height: the highest populated layer of each
+  // column (-1: none). Empty when the print has no support.
+  std::span<const std::int32_t> supportTops;
 };
 
 // One layer of palette slots (0 = void, k = printer.materials[k-1]),

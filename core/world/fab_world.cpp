@@ -83,15 +83,18 @@ void FabWorld::validate() const {
       throw InputError(ow, "field 'shape': unknown shape");
     const Shape& shape = shapes[o.shape];
     const bool fileMaterials = !shape.mesh->fileMaterials.empty();
-    if (!o.materialId && !o.fablet && !(fileMaterials && !o.fileMaterialMap.empty()))
+    if (o.graded)
+      for (int id : {o.graded->softMaterialId, o.graded->hardMaterialId})
+        if (!findMaterial(id)) throw InputError(ow, "field 'graded': unknown material id " + std::to_string(id));
+    if (!o.materialId && !o.fablet && !o.graded && !(fileMaterials && !o.fileMaterialMap.empty()))
       throw InputError(ow, fileMaterials ? "needs 'material', 'fablet' or 'material_map' (its 3MF has base materials)"
-                                         : "needs a 'material' or a 'fablet'");
+                                         : "needs a 'material', 'graded' or a 'fablet'");
     if (o.materialId && !findMaterial(*o.materialId))
       throw InputError(ow, "field 'material': unknown material id " + std::to_string(*o.materialId));
     for (const auto& [name, id] : o.fileMaterialMap)
       if (!findMaterial(id))
         throw InputError(ow, "field 'material_map': '" + name + "' maps to unknown material id " + std::to_string(id));
-    if (!o.materialId && !o.fablet)
+    if (!o.materialId && !o.fablet && !o.graded)
       for (const auto& fm : shape.mesh->fileMaterials)
         if (!o.fileMaterialMap.count(fm.name))
           throw InputError(ow, "field 'material_map': no printer material for 3MF base material '" + fm.name + "'");

@@ -41,6 +41,14 @@ struct FabletBinding {
   nlohmann::json uniforms = nlohmann::json::object();
 };
 
+// An object graded between two printer materials by a material property
+// field (digital material design paper §3), without a fablet.
+struct GradedBinding {
+  int softMaterialId = 0;
+  int hardMaterialId = 0;
+  nlohmann::json field;  // read by material::fromJson when the stage is made
+};
+
 struct Object {
   std::string name;
   int shape = -1;                  // index into FabWorld::shapes
@@ -51,6 +59,7 @@ struct Object {
   // triangles carry base materials.
   std::map<std::string, int> fileMaterialMap;
   std::optional<FabletBinding> fablet;
+  std::optional<GradedBinding> graded;
 };
 
 struct RenderSettings {

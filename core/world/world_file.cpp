@@ -112,7 +112,7 @@ void parseObject(const nlohmann::json& v, std::size_t index, const std::string& 
   const std::string name =
       v.is_object() && v.contains("name") && v["name"].is_string() ? v["name"].get<std::string>() : "#" + std::to_string(index);
   JsonFields f(v, file + ": object '" + name + "'");
-  f.allowOnly({"name", "shape", "transform", "instances", "priority", "material", "material_map", "fablet"});
+  f.allowOnly({"name", "shape", "transform", "instances", "priority", "material", "material_map", "fablet", "graded"});
   Object o;
   o.name = name;
   const std::string shapeName = f.string("shape");
@@ -139,6 +139,11 @@ void parseObject(const nlohmann::json& v, std::size_t index, const std::string& 
       binding.uniforms = fb.at("uniforms");
     }
     o.fablet = binding;
+  }
+  if (f.has("graded")) {
+    JsonFields g(f.at("graded"), f.where() + " graded");
+    g.allowOnly({"soft", "hard", "field"});
+    o.graded = GradedBinding{g.integer("soft"), g.integer("hard"), g.at("field")};
   }
   const auto& mesh = *world.shapes[o.shape].mesh;
   if (f.has("instances")) {
@@ -258,6 +263,8 @@ nlohmann::json toJson(const FabWorld& world, const std::filesystem::path& relati
     if (o.materialId) obj["material"] = *o.materialId;
     if (!o.fileMaterialMap.empty()) obj["material_map"] = o.fileMaterialMap;
     if (o.fablet) obj["fablet"] = {{"file", rel(o.fablet->path)}, {"uniforms", o.fablet->uniforms}};
+    if (o.graded)
+      obj["graded"] = {{"soft", o.graded->softMaterialId}, {"hard", o.graded->hardMaterialId}, {"field", o.graded->field}};
     j["objects"].push_back(obj);
   }
   j["render"] = {{"dither", world.render.dither}, {"support", world.render.support}};

@@ -97,6 +97,17 @@ TEST(Cli, InterruptedRenderLeavesNoManifestAndResumes) {
   EXPECT_EQ(compared, 600);
 }
 
+TEST(Cli, GradedSampleDithersBothMaterialsAcrossSlabs) {
+  const fs::path dir = freshDir("graded");
+  // A small budget forces several slabs of different heights.
+  auto r = runCli("render -q --memory-budget 8 " + kSamples + "/graded-bar.fab -o " + dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto m = nlohmann::json::parse(readText(dir / "manifest.json"));
+  const double soft = m["materials"][0]["voxels"].get<double>(), hard = m["materials"][1]["voxels"].get<double>();
+  EXPECT_GT(soft, 0.1 * (soft + hard));
+  EXPECT_GT(hard, 0.1 * (soft + hard));
+}
+
 TEST(Cli, InfoPrintsObjectsBoundsAndCounts) {
   auto r = runCli("info " + kSamples + "/default.fab");
   ASSERT_EQ(r.exitCode, 0) << r.output;

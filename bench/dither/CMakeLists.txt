@@ -1,0 +1,3 @@
+add_executable(openfab_bench_dither dither_bench.cpp)
+openfab_target_defaults(openfab_bench_dither)
+target_link_libraries(openfab_bench_dither PRIVATE openfab_dither openfab_fea CLI11::CLI11 nlohmann_json::nlohmann_json)

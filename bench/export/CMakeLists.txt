@@ -1,0 +1,3 @@
+add_executable(openfab_bench_export export_bench.cpp)
+openfab_target_defaults(openfab_bench_export)
+target_link_libraries(openfab_bench_export PRIVATE openfab_export CLI11::CLI11 nlohmann_json::nlohmann_json)

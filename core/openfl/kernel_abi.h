@@ -1,0 +1,76 @@
+#pragma once
+// The contract between generated kernels and the GPU runtime (core/gpu):
+// descriptor bindings, push constants, and the word layout of every
+// per-element record. It follows shaders/openfl/dispatch.glsl: workgroup
+// size is specialization constant 0, push constants start with
+// {uint base; uint count;}, per-element buffers are bound per chunk.
+// docs/openfl.md describes it; reflection JSON repeats the per-fablet parts.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/openfl/ast.h"
+
+namespace openfab::openfl::abi {
+
+inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kMaxMixtureEntries = 16;
+inline constexpr std::uint32_t kLoopLimitConstantId = 1;  // 0 is the workgroup size
+inline constexpr std::uint32_t kDefaultLoopLimit = 1u << 20;
+
+// Status flags, OR-ed into the status buffer's first word; the second
+// word receives the smallest failing element (initialise it to ~0u).
+inline constexpr std::uint32_t kStatusLoopBudgetExceeded = 1;
+inline constexpr std::uint32_t kStatusTooManyMaterials = 2;
+
+// Push constants: the dispatch header, then for volume kernels the slab
+// origin and voxel size (std430 offsets).
+inline constexpr std::uint32_t kSurfacePushBytes = 8;
+inline constexpr std::uint32_t kVolumeOriginOffset = 16;
+inline constexpr std::uint32_t kVolumeVoxelSizeOffset = 32;
+inline constexpr std::uint32_t kVolumePushBytes = 48;
+
+// Surface vertex records start with the SurfaceAttributes fields position,
+// normal, uv, dPdu and dPdv (14 words).
+inline constexpr std::size_t kSurfaceHeaderFields = 5;
+// Volume output per voxel: K uint palette slots (0 = unused), then K float
+// amounts. Materials reach a fablet only as Material uniforms, so K, the
+// most materials one voxel can get, is their number (1..16).
+std::uint32_t mixtureCapacity(const FabletDecl& fablet);
+
+enum class BindingRole : std::uint8_t { Items, Output, Status, Nearest, Uniforms, Texels };
+
+struct Binding {
+  BindingRole role;
+  bool uniformBuffer;         // else a storage buffer
+  std::uint32_t elementWords; // per-element buffers: words per element; 0 = whole buffer
+};
+
+// One field of a per-element record: 32-bit words from `offset`.
+struct RecordField {
+  std::string name;
+  Type type;
+  std::uint32_t offset;
+};
+
+struct RecordLayout {
+  std::vector<RecordField> fields;
+  std::uint32_t stride = 0;  // words per element
+};
+
+RecordLayout surfaceInputLayout(const PhaseDecl& surface);
+RecordLayout surfaceOutputLayout(const PhaseDecl& surface);
+// The nearest point and signed distance come first when the fablet calls
+// distance(), then the @nearest varyings.
+RecordLayout nearestLayout(const PhaseDecl& volume, bool usesDistance);
+
+// Binding i of descriptor set 0 is element i: dense, as core/gpu expects.
+// The interval surface kernel reads [lo, hi] patch records (twice the
+// vertex record) and writes 6 floats: displacement low xyz, high xyz.
+std::vector<Binding> moduleBindings(const FabletDecl& fablet, Phase phase, bool interval = false);
+inline constexpr std::uint32_t kIntervalOutputWords = 6;
+// Index of `role` in `bindings`, or -1.
+int bindingOf(const std::vector<Binding>& bindings, BindingRole role);
+std::string roleName(BindingRole role);
+
+}  // namespace openfab::openfl::abi

@@ -1,0 +1,42 @@
+#pragma once
+// Pieces shared by the kernel generators (kernel_emitter, interval_emitter):
+// the module header with resources and runtime, buffer declarations, and
+// the (de)coding of record words.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/openfl/ast.h"
+#include "core/openfl/glsl_text.h"
+#include "core/openfl/kernel_abi.h"
+#include "core/openfl/kernel_emitter.h"
+
+namespace openfab::openfl {
+
+enum class KernelFlavor : std::uint8_t { Surface, Volume, IntervalSurface };
+
+// "12u": a word index literal.
+std::string wordIndex(std::uint32_t v);
+std::string decodeWord(ScalarKind k, const std::string& word);
+std::string encodeScalar(ScalarKind k, const std::string& value);
+// `field` of the record at word `base` of `buffer`, as a GLSL value.
+std::string decodeField(const abi::RecordField& field, const std::string& buffer, const std::string& base);
+// Statements storing `value` into the record at `base`.
+std::string encodeField(const abi::RecordField& field, const std::string& value, const std::string& buffer,
+                        const std::string& base);
+
+// Version, extensions, standard library includes, runtime prelude, the
+// uniform block and (for kernels that sample) texture sampling.
+void commonHeader(GlslText& out, const FabletDecl& fablet, const KernelOptions& options, KernelFlavor flavor,
+                  const std::vector<abi::Binding>& bindings);
+// The phase function's arguments in varying order: `attributes` for the
+// attributes handle, `v_<name>` for each out varying (whose declaration
+// `outLocal` gives, appended to `declarations`), `input(p)` for the rest.
+std::string phaseArguments(const PhaseDecl& phase, const std::string& attributes,
+                           const std::function<std::string(const Param&)>& outLocal,
+                           const std::function<std::string(const Param&)>& input, std::string& declarations);
+std::string storageBuffer(const std::vector<abi::Binding>& bindings, abi::BindingRole role, const std::string& access,
+                          const std::string& blockName, const std::string& member);
+
+}  // namespace openfab::openfl

@@ -1,0 +1,21 @@
+#include "core/openfl/kernel_status.h"
+
+#include "core/common/error.h"
+#include "core/openfl/kernel_abi.h"
+
+namespace openfab::openfl {
+
+void checkKernelStatus(const std::string& fablet, const std::string& phase, std::span<const std::uint32_t, 2> status,
+                       std::uint32_t loopLimit) {
+  const std::uint32_t flags = status[0];
+  if (flags == 0) return;
+  std::string where = "fablet " + fablet + ", " + phase + ", element " + std::to_string(status[1]);
+  if (flags & abi::kStatusLoopBudgetExceeded)
+    throw InputError(where, "a loop ran more than " + std::to_string(loopLimit) +
+                                " iterations and was stopped (raise the loop limit if the fablet is meant to loop this much)");
+  if (flags & abi::kStatusTooManyMaterials)
+    throw InputError(where, "more than " + std::to_string(abi::kMaxMixtureEntries) + " materials in one voxel");
+  throw InputError(where, "unknown kernel status flags " + std::to_string(flags));
+}
+
+}  // namespace openfab::openfl

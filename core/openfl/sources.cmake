@@ -1,0 +1,33 @@
+# The openfab_openfl sources, shared with the fuzzer's separate clang build
+# (tests/fuzz), which compiles them with coverage instrumentation.
+set(OPENFAB_OPENFL_SOURCES
+  builtin_functions.cpp
+  compiler.cpp
+  diagnostics.cpp
+  fablet_cache.cpp
+  glsl_text.cpp
+  glsl_writer.cpp
+  glslang_includer.cpp
+  glslang_process.cpp
+  handle_members.cpp
+  interval_emitter.cpp
+  interval_prelude.cpp
+  kernel_abi.cpp
+  kernel_emitter.cpp
+  kernel_parts.cpp
+  kernel_status.cpp
+  lexer.cpp
+  parser.cpp
+  reflection.cpp
+  runtime_prelude.cpp
+  sema_calls.cpp
+  sema_declarations.cpp
+  sema_expressions.cpp
+  sema_statements.cpp
+  source_file.cpp
+  spirv_compiler.cpp
+  std140_layout.cpp
+  stdlib_catalog.cpp
+  types.cpp
+  uniform_binder.cpp
+  varying_binding.cpp)

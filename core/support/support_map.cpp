@@ -1,0 +1,111 @@
+#include "core/support/support_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/parallel_for.h>
+
+namespace openfab::support {
+namespace {
+
+using i64 = std::int64_t;
+__extension__ typedef __int128 i128;
+
+// A triangle snapped to the lattice, oriented counter-clockwise in (x, y).
+struct TopTriangle {
+  i64 x[3], y[3], z[3];
+};
+
+inline i64 edge(i64 ax, i64 ay, i64 bx, i64 by, i64 px, i64 py) { return (bx - ax) * (py - ay) - (by - ay) * (px - ax); }
+inline bool topLeft(i64 ax, i64 ay, i64 bx, i64 by) { return by < ay || (by == ay && bx < ax); }
+inline bool covers(i64 e, bool tl) { return e > 0 || (e == 0 && tl); }
+inline i128 floorDiv(i128 a, i128 d) {
+  i128 q = a / d;
+  return (a % d != 0 && a < 0) ? q - 1 : q;
+}
+
+std::vector<TopTriangle> snapTriangles(const world::FabWorld& world, const voxel::VoxelFrame& frame, double dilationMm) {
+  std::vector<TopTriangle> out;
+  for (const auto& o : world.objects) {
+    const auto& mesh = *world.shapes[o.shape].mesh;
+    std::vector<glm::dvec3> moved(mesh.positions.size());
+    for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = glm::dvec3(o.transform * glm::dvec4(mesh.positions[i], 1.0));
+    for (const auto& t : mesh.triangles) {
+      TopTriangle s;
+      for (int k = 0; k < 3; ++k) {
+        s.x[k] = frame.toFixed(moved[t[k]].x, 0);
+        s.y[k] = frame.toFixed(moved[t[k]].y, 1);
+        // Raising the surface by the displacement bound dilates the solid
+        // upwards, which is all the depth map needs.
+        s.z[k] = frame.toFixed(moved[t[k]].z + dilationMm, 2);
+      }
+      const i64 area2 = edge(s.x[0], s.y[0], s.x[1], s.y[1], s.x[2], s.y[2]);
+      if (area2 == 0) continue;  // vertical: seen edge-on from above
+      if (area2 < 0) {
+        std::swap(s.x[1], s.x[2]);
+        std::swap(s.y[1], s.y[2]);
+        std::swap(s.z[1], s.z[2]);
+      }
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+SupportMap::SupportMap(const world::FabWorld& world, const voxel::VoxelFrame& frame, const ColumnWindow& window,
+                       double dilationMm)
+    : window_(window), top_(std::size_t(window.width()) * window.height(), -1) {
+  const auto triangles = snapTriangles(world, frame, dilationMm);
+  // Bands of rows in parallel: each band owns its rows of the map, so no
+  // two tasks write the same column and the result is deterministic.
+  constexpr int kBand = 32;
+  const int bands = (window_.height() + kBand - 1) / kBand;
+  tbb::parallel_for(0, bands, [&](int band) {
+    const i64 bandLo = window_.rowLo + i64(band) * kBand;
+    const i64 bandHi = std::min<i64>(bandLo + kBand, window_.rowHi);
+    for (const TopTriangle& t : triangles) {
+      const i64 xMin = std::min({t.x[0], t.x[1], t.x[2]}), xMax = std::max({t.x[0], t.x[1], t.x[2]});
+      const i64 yMin = std::min({t.y[0], t.y[1], t.y[2]}), yMax = std::max({t.y[0], t.y[1], t.y[2]});
+      const i64 r0 = std::max(voxel::firstCentreAtOrAbove(yMin), bandLo);
+      const i64 r1 = std::min(voxel::lastCentreAtOrBelow(yMax), bandHi - 1);
+      const i64 c0 = std::max<i64>(voxel::firstCentreAtOrAbove(xMin), window_.colLo);
+      const i64 c1 = std::min<i64>(voxel::lastCentreAtOrBelow(xMax), window_.colHi - 1);
+      if (r0 > r1 || c0 > c1) continue;
+      const bool tl0 = topLeft(t.x[1], t.y[1], t.x[2], t.y[2]);
+      const bool tl1 = topLeft(t.x[2], t.y[2], t.x[0], t.y[0]);
+      const bool tl2 = topLeft(t.x[0], t.y[0], t.x[1], t.y[1]);
+      for (i64 row = r0; row <= r1; ++row) {
+        const i64 yc = voxel::VoxelFrame::centreFixed(row);
+        std::int32_t* tops = top_.data() + std::size_t(row - window_.rowLo) * window_.width();
+        for (i64 col = c0; col <= c1; ++col) {
+          const i64 xc = voxel::VoxelFrame::centreFixed(col);
+          const i64 w0 = edge(t.x[1], t.y[1], t.x[2], t.y[2], xc, yc);
+          const i64 w1 = edge(t.x[2], t.y[2], t.x[0], t.y[0], xc, yc);
+          const i64 w2 = edge(t.x[0], t.y[0], t.x[1], t.y[1], xc, yc);
+          if (!covers(w0, tl0) || !covers(w1, tl1) || !covers(w2, tl2)) continue;
+          // Layers strictly below the crossing: the first centre at or above
+          // it, minus one (the same voxel-centre rule as voxelization).
+          const i128 W = i128(w0) + w1 + w2;
+          const i128 N = i128(w0) * t.z[0] + i128(w1) * t.z[1] + i128(w2) * t.z[2];
+          const i128 first = -floorDiv(-(N - voxel::kHalfVoxel * W), voxel::kSubdivisions * W);
+          std::int32_t& top = tops[col - window_.colLo];
+          top = std::max<std::int32_t>(top, static_cast<std::int32_t>(first - 1));
+        }
+      }
+    }
+  });
+}
+
+std::int64_t SupportMap::fillLayer(std::int32_t layer, std::span<std::uint8_t> slots, std::uint8_t supportSlot) const {
+  std::int64_t filled = 0;
+  for (std::size_t v = 0; v < slots.size(); ++v)
+    if (slots[v] == 0 && layer < top_[v]) {
+      slots[v] = supportSlot;
+      ++filled;
+    }
+  return filled;
+}
+
+}  // namespace openfab::support

@@ -1,0 +1,44 @@
+#pragma once
+// Support material (thesis §6.1 "Calculate support", Fig. 6-2). Before
+// streaming, an orthographic fixed-point rasterization along the build axis
+// records for every voxel column the highest layer that holds material.
+// During output, an empty voxel below that layer becomes support material.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/voxel/voxel_frame.h"
+#include "core/world/fab_world.h"
+
+namespace openfab::support {
+
+// The x/y window of the slices, in build-volume voxel indices.
+struct ColumnWindow {
+  std::int32_t colLo = 0, colHi = 0, rowLo = 0, rowHi = 0;
+  std::int32_t width() const { return colHi - colLo; }
+  std::int32_t height() const { return rowHi - rowLo; }
+};
+
+class SupportMap {
+ public:
+  // Rasterizes every object of the world. `dilationMm` grows each object's
+  // top surface by its displacement bound (0 for undisplaced geometry).
+  SupportMap(const world::FabWorld& world, const voxel::VoxelFrame& frame, const ColumnWindow& window,
+             double dilationMm = 0.0);
+
+  const ColumnWindow& window() const { return window_; }
+  // Highest populated layer of local column (x, y), or -1 for none.
+  std::int32_t top(std::int32_t x, std::int32_t y) const { return top_[std::size_t(y) * window_.width() + x]; }
+  std::span<const std::int32_t> tops() const { return top_; }
+  std::size_t bytes() const { return top_.size() * sizeof(std::int32_t); }
+
+  // Turns the empty voxels of one layer that lie below their column's top
+  // into `supportSlot`; returns how many it filled.
+  std::int64_t fillLayer(std::int32_t layer, std::span<std::uint8_t> slots, std::uint8_t supportSlot) const;
+
+ private:
+  ColumnWindow window_;
+  std::vector<std::int32_t> top_;
+};
+
+}  // namespace openfab::support

@@ -1,0 +1,97 @@
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include "core/dither/error_diffusion_ditherer.h"
+#include "mixture_fixtures.h"
+
+namespace openfab::dither {
+namespace {
+
+using testing::Mixture;
+
+class Diffusion : public ::testing::TestWithParam<DiffusionMode> {};
+
+TEST_P(Diffusion, TotalsOfAGradedBallWithinHalfAPercent) {
+  const testing::TestPrint ball = testing::gradedBall(40);
+  ErrorDiffusionDitherer d(GetParam());
+  const testing::Totals t = testing::totals(ball, testing::ditherPrint(d, ball, 5));
+  for (const auto& [slot, target] : t.target)
+    EXPECT_NEAR(t.achieved.at(slot), target, 0.005 * target) << "slot " << slot;
+}
+
+TEST_P(Diffusion, EachObjectKeepsItsOwnTotals) {
+  // Two objects side by side: a 30/70 block and a 60/40 block of other
+  // materials; the error of one must not leak into the other. (In Volume
+  // mode the error the top layer sends up is lost, so the blocks must be
+  // more than a few layers tall for 0.5 %; prints have hundreds.)
+  testing::TestPrint p{32, 16, 64, 2, nullptr};
+  p.mixture = [](int x, int, int) {
+    return x < 16 ? Mixture{{1, 2}, {0.3f, 0.7f}} : Mixture{{3, 4}, {0.6f, 0.4f}};
+  };
+  ErrorDiffusionDitherer d(GetParam());
+  const testing::Totals t = testing::totals(p, testing::ditherPrint(d, p, 4));
+  for (const auto& [slot, target] : t.target) EXPECT_NEAR(t.achieved.at(slot), target, 0.005 * target);
+}
+
+TEST_P(Diffusion, SameOutputForAnyThreadCountAndSlabHeight) {
+  const testing::TestPrint ball = testing::gradedBall(24);
+  auto run = [&](int threads, int slab) {
+    ErrorDiffusionDitherer d(GetParam());
+    return tbb::task_arena(threads).execute([&] { return testing::ditherPrint(d, ball, slab); });
+  };
+  const auto reference = run(1, 1);
+  EXPECT_EQ(run(2, 1), reference);
+  EXPECT_EQ(run(2, 7), reference);
+  EXPECT_EQ(run(1, 24), reference);
+}
+
+TEST_P(Diffusion, UniformMixtureIsSpreadEvenly) {
+  // 25% of material 2 must be met in every 8x8 window, not gathered into
+  // clumps or stripes.
+  testing::TestPrint p{32, 32, 4, 2, nullptr};
+  p.mixture = [](int, int, int) { return Mixture{{1, 2}, {0.75f, 0.25f}}; };
+  ErrorDiffusionDitherer d(GetParam());
+  const auto slots = testing::ditherPrint(d, p, 4);
+  for (int z = 0; z < 4; ++z)
+    for (int wy = 0; wy < 32; wy += 8)
+      for (int wx = 0; wx < 32; wx += 8) {
+        int hard = 0;
+        for (int y = wy; y < wy + 8; ++y)
+          for (int x = wx; x < wx + 8; ++x) hard += slots[(z * 32 + y) * 32 + x] == 2;
+        EXPECT_GE(hard, 12);
+        EXPECT_LE(hard, 20);
+      }
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, Diffusion, ::testing::Values(DiffusionMode::Layer, DiffusionMode::Volume));
+
+TEST(VolumeDiffusion, HoldsOneLayerOfErrorsHoweverTallThePrint) {
+  testing::TestPrint p{30, 20, 96, 2, nullptr};
+  p.mixture = [](int x, int, int z) { return Mixture{{1, 2}, {float(x) / 29, 1 - float(x) / 29}}; };
+  ErrorDiffusionDitherer d(DiffusionMode::Volume);
+  const SlabShape slab{30, 20, 8, 0};
+  EXPECT_EQ(d.bytesFor(slab), (20 + 4) * 30 * 2 * sizeof(float));
+  for (int z0 = 0; z0 < p.nz; z0 += 8) {
+    const engine::MixtureGrid grid = testing::slabGrid(p, z0, 8);
+    std::vector<std::uint8_t> slots(grid.voxelCount());
+    d.ditherSlab(grid, {30, 20, 8, z0}, slots);
+    // The plane is nx*ny*channels floats, whatever the layer count so far.
+    EXPECT_EQ(d.heldBytes(), 30 * 20 * 2 * sizeof(float));
+    EXPECT_LE(d.heldBytes(), d.bytesFor(slab));
+  }
+}
+
+TEST(VolumeDiffusion, CarriesErrorAcrossLayers) {
+  // A column of single voxels with 1/4 hard: in-layer diffusion has no
+  // neighbour, so only the 3D kernel can reach the right total.
+  testing::TestPrint p{1, 1, 40, 2, nullptr};
+  p.mixture = [](int, int, int) { return Mixture{{1, 2}, {0.75f, 0.25f}}; };
+  ErrorDiffusionDitherer layer(DiffusionMode::Layer), volume(DiffusionMode::Volume);
+  const testing::Totals flat = testing::totals(p, testing::ditherPrint(layer, p, 3));
+  const testing::Totals deep = testing::totals(p, testing::ditherPrint(volume, p, 3));
+  EXPECT_EQ(flat.achieved.count(2), 0u);  // per layer, 0.25 always rounds to material 1
+  EXPECT_EQ(deep.achieved.at(2), 10);
+}
+
+}  // namespace
+}  // namespace openfab::dither

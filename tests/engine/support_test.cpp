@@ -1,0 +1,58 @@
+// Support material appears exactly below overhangs (thesis Fig. 6-2).
+#include <gtest/gtest.h>
+
+#include "tests/support/test_worlds.h"
+
+namespace openfab {
+namespace {
+
+world::FabWorld tShape() {
+  auto w = testing::emptyWorld(254, 0.1, {20, 20, 20});  // 0.1 mm voxels
+  w.addMaterial(9, "support", {128, 128, 128});
+  w.printer.supportMaterialId = 9;
+  // Stem 2 x 2 mm from the plate to 5 mm, bar 8 x 2 mm from 5 to 6 mm.
+  testing::addObject(w, "stem", testing::boxMesh({9.013, 9.013, 0}, {11.013, 11.013, 5.013}), 1);
+  testing::addObject(w, "bar", testing::boxMesh({6.013, 9.013, 5.013}, {14.013, 11.013, 6.013}), 1);
+  return w;
+}
+
+TEST(Support, FillsExactlyTheEmptyVoxelsBelowTheOverhang) {
+  const auto w = tShape();
+  testing::MemorySink sink;
+  engine::render(w, {}, sink);
+  const int supportSlot = w.printer.slotOf(9);
+  const auto& info = sink.info();
+  std::int64_t support = 0;
+  for (int y = 0; y < info.height; ++y)
+    for (int x = 0; x < info.width; ++x) {
+      const int i = x + int(info.originVoxel[0]), j = y + int(info.originVoxel[1]);
+      int top = -1;  // highest part voxel of the column
+      for (const auto& [k, layer] : sink.layers())
+        if (sink.at(i, j, k) == 1) top = std::max(top, k);
+      for (const auto& [k, layer] : sink.layers()) {
+        const int slot = sink.at(i, j, k);
+        if (slot == supportSlot) {
+          ++support;
+          EXPECT_LT(k, top) << "support above the part at column " << i << "," << j;
+        } else if (slot == 0) {
+          EXPECT_GE(k, top) << "empty voxel under material at column " << i << "," << j << " layer " << k;
+        }
+      }
+    }
+  // The overhang is the bar minus the stem: (80 - 20) x 20 columns, each
+  // with the 50 layers below the bar.
+  EXPECT_EQ(support, 60 * 20 * 50);
+  EXPECT_EQ(sink.count(1), 20 * 20 * 50 + 80 * 20 * 10);
+}
+
+TEST(Support, CanBeSwitchedOff) {
+  const auto w = tShape();
+  testing::MemorySink sink;
+  engine::RenderOptions options;
+  options.support = false;
+  engine::render(w, options, sink);
+  EXPECT_EQ(sink.count(w.printer.slotOf(9)), 0);
+}
+
+}  // namespace
+}  // namespace openfab

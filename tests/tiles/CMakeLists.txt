@@ -1,0 +1,2 @@
+openfab_add_gtest(test_tiles SOURCES tile_pattern_test.cpp tile_library_test.cpp tile_dither_test.cpp
+  mask_images_test.cpp LIBS openfab_tiles OpenImageIO::OpenImageIO)

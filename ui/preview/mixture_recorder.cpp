@@ -1,0 +1,49 @@
+#include "ui/preview/mixture_recorder.h"
+
+#include <algorithm>
+
+namespace openfab::ui {
+namespace {
+
+class RecordingStage final : public engine::VolumeStage {
+ public:
+  RecordingStage(std::unique_ptr<engine::VolumeStage> inner, MixtureRecorder& recorder)
+      : inner_(std::move(inner)), recorder_(recorder) {}
+  int maxMaterials() const override { return inner_->maxMaterials(); }
+  void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override {
+    inner_->evaluate(batch, out);
+    recorder_.record(batch, out);
+  }
+
+ private:
+  std::unique_ptr<engine::VolumeStage> inner_;
+  MixtureRecorder& recorder_;
+};
+
+}  // namespace
+
+engine::StageFactory MixtureRecorder::wrap(engine::StageFactory inner) {
+  return [this, inner = std::move(inner)](const world::FabWorld& world, const world::Object& object,
+                                          std::optional<int> materialId) -> std::unique_ptr<engine::VolumeStage> {
+    auto stage = inner(world, object, materialId);
+    capacity_ = std::max(capacity_, stage->maxMaterials());
+    return std::make_unique<RecordingStage>(std::move(stage), *this);
+  };
+}
+
+void MixtureRecorder::record(const engine::VolumeBatch& batch, const engine::MixtureGrid& grid) {
+  const engine::SlabInfo& slab = batch.slab;
+  if (layerMixtures_.voxelCount() == 0) {
+    columns_ = slab.columns;
+    layerMixtures_ = engine::MixtureGrid(std::size_t(slab.columns) * slab.rows, capacity_);
+  }
+  for (const engine::VoxelSpan& span : batch.spans) {
+    if (slab.firstLayer + span.layer != layer_) continue;
+    for (std::int32_t x = span.x0; x < span.x1; ++x) {
+      const std::size_t v = slab.index(span.layer, span.row, x);
+      layerMixtures_.set(std::size_t(span.row) * columns_ + x, grid.materials(v), grid.quantities(v));
+    }
+  }
+}
+
+}  // namespace openfab::ui
