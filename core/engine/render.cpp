@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include "core/common/error.h"
+#include "core/dither/dither_quality.h"
 #include "core/dither/ditherer.h"
 #include "core/support/support_map.h"
 #include "core/voxel/parity_voxelizer.h"
@@ -171,6 +172,8 @@ class Renderer {
       stats.voxelsProcessed += std::int64_t(layerVoxels) * height;
       if (options_.progress) options_.progress({done, total, stats.voxelsProcessed, seconds(start)});
     }
+    quality_.finish();
+    stats.ditherQuality = quality_.toJson();
     stats.wallSeconds = seconds(start);
     stats.peakEngineBytes = ledger_.peak();
     stats.peakResidentBytes = peakResidentBytes();
@@ -211,8 +214,10 @@ class Renderer {
       for (int z = 0; z < slab_.layers; ++z) batch.insert(batch.end(), spans[z][k].begin(), spans[z][k].end());
       if (!batch.empty()) working[k].object->stage->evaluate({slab_, batch}, mixtures_);
     }
-    ditherer_->ditherSlab(mixtures_, {slab_.columns, slab_.rows, slab_.layers, slab_.firstLayer},
-                          std::span<std::uint8_t>(slots_.data(), layerVoxels * slab_.layers));
+    const dither::SlabShape shape{slab_.columns, slab_.rows, slab_.layers, slab_.firstLayer};
+    const std::span<std::uint8_t> slots(slots_.data(), layerVoxels * slab_.layers);
+    ditherer_->ditherSlab(mixtures_, shape, slots);
+    quality_.addSlab(mixtures_, shape, slots);
     if (support_)
       tbb::parallel_for(0, slab_.layers, [&](int z) {
         support_->fillLayer(slab_.firstLayer + z, std::span<std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels),
@@ -259,6 +264,7 @@ class Renderer {
   SlabPlan plan_;
   int capacity_ = 1;
   std::unique_ptr<dither::Ditherer> ditherer_;
+  dither::DitherQuality quality_;
   std::unique_ptr<support::SupportMap> support_;
   std::uint8_t supportSlot_ = 0;
   MixtureGrid mixtures_;

@@ -203,6 +203,7 @@ void PngStackSink::finish(const RenderStats& stats) {
                         {"meaning", "16-bit gray: layers up to the highest populated voxel of each column"}};
   m["files"] = files;
   m["stats"] = toJson(stats);
+  if (!stats.ditherQuality.is_null()) m["dither_quality"] = stats.ditherQuality;
   writeFileAtomically(manifestFile(), m.dump(2) + "\n", Durable::yes);
   std::error_code ec;
   std::filesystem::remove(journalFile(), ec);

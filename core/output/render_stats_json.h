@@ -6,6 +6,7 @@
 
 namespace openfab::output {
 
+// Timings and memory; the dither quality report has its own manifest key.
 inline nlohmann::json toJson(const RenderStats& stats) {
   return {{"voxels", stats.voxelsProcessed},
           {"wall_seconds", stats.wallSeconds},

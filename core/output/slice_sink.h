@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/world/printer.h"
 
 namespace openfab::output {
@@ -44,6 +46,9 @@ struct RenderStats {
   std::size_t peakEngineBytes = 0;    // engine's own accounting
   std::size_t peakResidentBytes = 0;  // process VmHWM
   int threads = 0;
+  // Dither quality report (per material target vs achieved fraction and
+  // local error over 8x8 and 8x8x8 windows); null when not computed.
+  nlohmann::json ditherQuality;
 };
 
 class SliceSink {

@@ -106,6 +106,11 @@ TEST(Cli, GradedSampleDithersBothMaterialsAcrossSlabs) {
   const double soft = m["materials"][0]["voxels"].get<double>(), hard = m["materials"][1]["voxels"].get<double>();
   EXPECT_GT(soft, 0.1 * (soft + hard));
   EXPECT_GT(hard, 0.1 * (soft + hard));
+  // The per-print quality report: targets and achieved fractions agree.
+  ASSERT_TRUE(m.contains("dither_quality")) << m.dump(2);
+  ASSERT_EQ(m["dither_quality"]["materials"].size(), 2u);
+  for (const auto& q : m["dither_quality"]["materials"])
+    EXPECT_NEAR(q["achieved"].get<double>(), q["target"].get<double>(), 0.005 * q["target"].get<double>());
 }
 
 TEST(Cli, InfoPrintsObjectsBoundsAndCounts) {
