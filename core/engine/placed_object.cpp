@@ -19,8 +19,7 @@ PlacedObject placePart(const world::FabWorld& world, int objectIndex, const voxe
   p.objectIndex = objectIndex;
   p.priority = o.priority;
 
-  std::vector<glm::dvec3> moved(mesh.positions.size());
-  for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = glm::dvec3(o.transform * glm::dvec4(mesh.positions[i], 1.0));
+  const std::vector<glm::dvec3> moved = world.placedPositions(o);
 
   geometry::Box3 box;
   p.triangles.reserve(triangleIds.size());

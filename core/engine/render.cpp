@@ -95,9 +95,7 @@ class Renderer {
         layerVoxels * (MixtureGrid::bytesPerVoxel(capacity_) + 1) + ditherer_->bytesFor(oneLayer);
     // Per-thread layer scratch is outside the slab but inside the budget.
     const std::size_t scratch = std::size_t(threads) * layerVoxels * kOwnerBytes;
-    if (scratch >= options_.memoryBudgetBytes)
-      throw InputError("--memory-budget", budgetMessage(scratch + bytesPerLayer));
-    plan_ = planSlabs(options_.memoryBudgetBytes - scratch, bytesPerLayer, last - first + 1, threads);
+    plan_ = planSlabs(options_.memoryBudgetBytes, scratch, bytesPerLayer, last - first + 1, threads);
 
     // Support (thesis §6.1): the depth map is computed before streaming,
     // since support below an overhang is printed long before the overhang.
@@ -183,12 +181,6 @@ class Renderer {
 
  private:
   std::string label() const { return world_.file.empty() ? "fab world" : world_.file.string(); }
-
-  std::string budgetMessage(std::size_t needed) const {
-    return "a budget of " + std::to_string(options_.memoryBudgetBytes >> 20) + " MB cannot hold one layer of " +
-           std::to_string(slab_.columns) + " x " + std::to_string(slab_.rows) + " voxels (needs about " +
-           std::to_string((needed >> 20) + 1) + " MB)";
-  }
 
   static double seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
@@ -295,13 +287,15 @@ PrintExtent printExtent(const std::vector<PlacedObject>& objects) {
   return e;
 }
 
-SlabPlan planSlabs(std::size_t budgetBytes, std::size_t bytesPerLayer, int layerCount, int threads) {
+SlabPlan planSlabs(std::size_t totalBudgetBytes, std::size_t fixedBytes, std::size_t bytesPerLayer, int layerCount,
+                   int threads) {
   SlabPlan plan;
   plan.bytesPerLayer = bytesPerLayer;
-  if (bytesPerLayer > budgetBytes)
-    throw InputError("--memory-budget", "a budget of " + std::to_string(budgetBytes >> 20) +
+  if (fixedBytes + bytesPerLayer > totalBudgetBytes)
+    throw InputError("--memory-budget", "a budget of " + std::to_string(totalBudgetBytes >> 20) +
                                             " MB cannot hold one layer (needs about " +
-                                            std::to_string((bytesPerLayer >> 20) + 1) + " MB)");
+                                            std::to_string(((fixedBytes + bytesPerLayer) >> 20) + 1) + " MB)");
+  const std::size_t budgetBytes = totalBudgetBytes - fixedBytes;
   // Slabs aim at a fixed working size rather than the whole budget: beyond
   // a few layers per thread, taller slabs buy no throughput (layers are the
   // unit of parallel work) but cost time to allocate and touch, and a fixed

@@ -67,6 +67,8 @@ struct SlabPlan {
   int slabLayers = 1;
   std::size_t bytesPerLayer = 0;
 };
-SlabPlan planSlabs(std::size_t budgetBytes, std::size_t bytesPerLayer, int layerCount, int threads);
+// `fixedBytes` is memory the slabs share the budget with (per-thread scratch).
+SlabPlan planSlabs(std::size_t totalBudgetBytes, std::size_t fixedBytes, std::size_t bytesPerLayer, int layerCount,
+                   int threads);
 
 }  // namespace openfab::engine

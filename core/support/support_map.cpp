@@ -28,8 +28,7 @@ std::vector<TopTriangle> snapTriangles(const world::FabWorld& world, const voxel
   std::vector<TopTriangle> out;
   for (const auto& o : world.objects) {
     const auto& mesh = *world.shapes[o.shape].mesh;
-    std::vector<glm::dvec3> moved(mesh.positions.size());
-    for (std::size_t i = 0; i < moved.size(); ++i) moved[i] = glm::dvec3(o.transform * glm::dvec4(mesh.positions[i], 1.0));
+    const std::vector<glm::dvec3> moved = world.placedPositions(o);
     for (const auto& t : mesh.triangles) {
       TopTriangle s;
       for (int k = 0; k < 3; ++k) {

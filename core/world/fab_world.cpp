@@ -38,6 +38,13 @@ int FabWorld::addObject(Object object) {
   return static_cast<int>(objects.size()) - 1;
 }
 
+std::vector<glm::dvec3> FabWorld::placedPositions(const Object& object) const {
+  const auto& positions = shapes[object.shape].mesh->positions;
+  std::vector<glm::dvec3> out(positions.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = glm::dvec3(object.transform * glm::dvec4(positions[i], 1.0));
+  return out;
+}
+
 int FabWorld::findShape(const std::string& name) const {
   for (std::size_t i = 0; i < shapes.size(); ++i)
     if (shapes[i].name == name) return static_cast<int>(i);
@@ -100,7 +107,7 @@ void FabWorld::validate() const {
           throw InputError(ow, "field 'material_map': no printer material for 3MF base material '" + fm.name + "'");
     // Bounds after the transform must fit the build volume.
     geometry::Box3 box;
-    for (const auto& q : shape.mesh->positions) box.extend(glm::dvec3(o.transform * glm::dvec4(q, 1.0)));
+    for (const auto& q : placedPositions(o)) box.extend(q);
     for (int a = 0; a < 3; ++a) {
       const double eps = 1e-9 * p.buildVolumeMm[a];
       if (box.lo[a] < -eps || box.hi[a] > p.buildVolumeMm[a] + eps) {

@@ -83,6 +83,9 @@ struct FabWorld {
   int findShape(const std::string& name) const;
   const Material* findMaterial(int id) const;
 
+  // The object's mesh vertices in printer millimetres (transform applied).
+  std::vector<glm::dvec3> placedPositions(const Object& object) const;
+
   // Checks every cross-reference and limit; throws InputError naming the
   // object and field. The loader calls it; code-built worlds should too.
   void validate() const;
