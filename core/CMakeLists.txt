@@ -12,6 +12,7 @@ add_subdirectory(fea)       # voxel linear elasticity, tensile tests
 add_subdirectory(tiles)     # tile libraries, tile dithering, mask images
 add_subdirectory(gpu)       # Vulkan compute runtime, OpenFL stdlib reference
 add_subdirectory(engine)    # slab streaming, working sets, stages
+add_subdirectory(fablet)    # fablet runtime: compiled fablets as volume stages, nearest queries
 add_subdirectory(output)    # output sinks: PNG slice stack, manifest
 add_subdirectory(export)    # printer profiles, exporters: masks, SL1, meshes, 3MF
 
@@ -19,5 +20,5 @@ add_subdirectory(export)    # printer profiles, exporters: masks, SL1, meshes, 3
 add_library(openfab_core INTERFACE)
 target_link_libraries(openfab_core INTERFACE
   openfab_common openfab_world openfab_geometry openfab_voxel openfab_openfl
-  openfab_support openfab_dither openfab_material openfab_fea openfab_tiles openfab_engine openfab_output openfab_export
+  openfab_support openfab_dither openfab_material openfab_fea openfab_tiles openfab_engine openfab_fablet openfab_output openfab_export
   openfab_gpu_reference openfab_gpu)

@@ -29,5 +29,6 @@ add_subdirectory(material)
 add_subdirectory(fea)
 add_subdirectory(gpu)
 add_subdirectory(openfl)
+add_subdirectory(fablet)
 add_subdirectory(ui)          # Studio GUI tests (QTest under Xvfb), when the Studio is built
 add_subdirectory(tiles)

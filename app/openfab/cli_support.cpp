@@ -3,6 +3,8 @@
 #include <csignal>
 #include <cstdio>
 
+#include "core/openfl/fablet_cache.h"
+
 namespace openfab::cli {
 namespace {
 
@@ -20,6 +22,13 @@ const CancelToken& interruptToken() {
   }();
   (void)installed;
   return gInterrupt;
+}
+
+fablet::RuntimeOptions fabletRuntimeOptions(const std::string& device) {
+  fablet::RuntimeOptions options;
+  options.device = device;
+  options.cacheRoot = openfl::defaultCacheRoot();
+  return options;
 }
 
 void warnAboutShapes(const world::FabWorld& world) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/common/cancel.h"
+#include "core/fablet/fablet_runtime.h"
 #include "core/world/fab_world.h"
 
 namespace openfab::cli {
@@ -13,6 +14,10 @@ const CancelToken& interruptToken();
 
 // Prints a warning for every open or non-manifold shape, with the rule used.
 void warnAboutShapes(const world::FabWorld& world);
+
+// Fablet runtime settings shared by render and export: the device the
+// user chose and the on-disk fablet cache (compiled once, then loaded).
+fablet::RuntimeOptions fabletRuntimeOptions(const std::string& device);
 
 std::string humanBytes(double bytes);
 std::string humanCount(double count);

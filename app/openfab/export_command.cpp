@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "app/openfab/cli_support.h"
-#include "core/material/standard_stages.h"
+#include "core/fablet/fablet_runtime.h"
 #include "core/common/error.h"
 #include "core/export/export_world.h"
 #include "core/world/world_file.h"
@@ -16,6 +16,7 @@ struct ExportArgs {
   std::string printer;
   std::string output = "export";
   std::string dither;
+  std::string device;
   int threads = 0;
   double budgetMb = 1024;
   bool resume = false;
@@ -48,7 +49,7 @@ void runExport(const ExportArgs& args) {
   render.memoryBudgetBytes = static_cast<std::size_t>(args.budgetMb * 1024 * 1024);
   render.dither = args.dither;
   render.threads = args.threads;
-  render.stages = material::makeStandardStage;
+  render.stages = std::make_shared<fablet::FabletRuntime>(fabletRuntimeOptions(args.device))->stageFactory();
   render.cancel = &interruptToken();
   render.jobName = std::filesystem::path(args.world).stem().string();
 
@@ -80,6 +81,7 @@ void addExportCommand(CLI::App& app) {
   sub->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   sub->add_option("--memory-budget", args->budgetMb, "Memory budget for slab data, in MB")->capture_default_str();
   sub->add_option("--dither", args->dither, "Dither method (default: the world's render.dither)");
+  sub->add_option("--device", args->device, "Compute device for fablets: an index or part of a name (see `openfab devices`)");
   sub->add_flag("--resume", args->resume, "Continue an interrupted export in the same output folder");
   sub->add_flag("--list-printers", args->listPrinters, "List the printer profiles found and the search path");
   sub->add_flag("-q,--quiet", args->quiet, "No summary on stderr");

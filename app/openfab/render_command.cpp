@@ -11,8 +11,9 @@
 #include "core/common/checksum.h"
 #include "core/common/error.h"
 #include "core/engine/render.h"
-#include "core/material/standard_stages.h"
+#include "core/fablet/fablet_runtime.h"
 #include "core/output/png_stack_sink.h"
+#include "core/world/input_fingerprint.h"
 #include "core/world/world_file.h"
 
 namespace openfab::cli {
@@ -23,6 +24,7 @@ struct RenderArgs {
   std::string output = "out";
   std::string slices;
   std::string dither;
+  std::string device;
   int threads = 0;
   double budgetMb = 1024;
   bool quiet = false;
@@ -98,7 +100,7 @@ void runRender(const RenderArgs& args) {
   options.dither = args.dither;
   if (args.noSupport) options.support = false;
   options.threads = args.threads;
-  options.stages = material::makeStandardStage;
+  options.stages = std::make_shared<fablet::FabletRuntime>(fabletRuntimeOptions(args.device))->stageFactory();
   options.cancel = &interruptToken();
   options.jobName = std::filesystem::path(args.world).stem().string();
   ProgressPrinter printer;
@@ -109,7 +111,7 @@ void runRender(const RenderArgs& args) {
   png.resume = args.resume;
   const std::string text = fileText(args.world);
   // The key covers everything that changes the slices' bytes.
-  const std::string keyText = text + "\n" + args.dither + "\n" + args.slices + (args.noSupport ? "\nno-support" : "");
+  const std::string keyText = text + "\n" + world::inputFingerprint(world) + args.dither + "\n" + args.slices + (args.noSupport ? "\nno-support" : "");
   png.renderKey = crc32Hex(crc32Of({reinterpret_cast<const std::uint8_t*>(keyText.data()), keyText.size()}));
   output::PngStackSink sink(png);
 
@@ -140,6 +142,7 @@ void addRenderCommand(CLI::App& app) {
   sub->add_option("--threads", args->threads, "Worker threads (0: all cores)")->capture_default_str();
   sub->add_option("--memory-budget", args->budgetMb, "Memory budget for slab data, in MB")->capture_default_str();
   sub->add_option("--dither", args->dither, "Dither method (default: the world's render.dither)");
+  sub->add_option("--device", args->device, "Compute device for fablets: an index or part of a name (see `openfab devices`)");
   sub->add_flag("--no-support", args->noSupport, "No support material, whatever the world says");
   sub->add_flag("--resume", args->resume, "Continue after the last complete slice of an interrupted render");
   sub->add_flag("-q,--quiet", args->quiet, "No progress or summary on stderr");

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/common/checksum.h"
+#include "core/world/input_fingerprint.h"
 #include "core/world/world_file.h"
 
 namespace openfab::exporter {
@@ -13,6 +14,7 @@ std::string exportRenderKey(const world::FabWorld& world, const PrinterProfile& 
   std::ifstream profileFile(profile.source, std::ios::binary);
   std::ostringstream text;
   text << world::toJson(world, world.file.parent_path()).dump() << '\n'
+       << world::inputFingerprint(world) << '\n'
        << profileFile.rdbuf() << '\n'
        << render.dither << '\n'
        << (render.layers ? std::to_string(render.layers->first) + ":" + std::to_string(render.layers->second) : "all");

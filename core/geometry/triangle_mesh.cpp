@@ -17,6 +17,12 @@ void Box3::extend(const Box3& b) {
   extend(b.hi);
 }
 
+const CornerAttribute* TriangleMesh::findAttribute(const std::string& name) const {
+  for (const auto& a : attributes)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
 Box3 TriangleMesh::bounds() const {
   Box3 box;
   for (const auto& t : triangles)

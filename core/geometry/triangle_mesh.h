@@ -20,6 +20,23 @@ struct Box3 {
   glm::dvec3 size() const { return empty() ? glm::dvec3(0) : hi - lo; }
 };
 
+// A per-corner attribute of the surface (texture coordinates, face tags,
+// user values) that fablets read as varyings: `components` 32-bit words per
+// triangle corner, 3 corners per triangle in triangle order. Words hold
+// floats as IEEE bits or ints as is, the layout of OpenFL's kernel records
+// (core/openfl/kernel_abi.h), so they are copied into records unchanged.
+// Storing corners, not vertices, keeps texture seams sharp.
+struct CornerAttribute {
+  std::string name;
+  int components = 1;    // 1..4
+  bool integer = false;  // int words, else float bits
+  std::vector<std::uint32_t> words;
+
+  const std::uint32_t* corner(std::size_t triangle, int corner) const {
+    return words.data() + (triangle * 3 + std::size_t(corner)) * std::size_t(components);
+  }
+};
+
 // A named material carried by the mesh file itself (3MF base materials).
 struct FileMaterial {
   std::string name;
@@ -33,6 +50,11 @@ struct TriangleMesh {
   // has no materials.
   std::vector<std::int32_t> triangleMaterial;
   std::vector<FileMaterial> fileMaterials;
+  // Surface attributes; "uv" (float2) comes from the file's texture
+  // coordinates, others from the fab world's shape attribute rules.
+  std::vector<CornerAttribute> attributes;
+
+  const CornerAttribute* findAttribute(const std::string& name) const;
 
   Box3 bounds() const;
   // Volume enclosed by a closed, consistently oriented mesh (divergence

@@ -92,9 +92,21 @@ CompiledFablet loadCachedFablet(const std::filesystem::path& entryDir) {
 CompiledFablet compileCached(std::string_view source, const std::string& path, const std::filesystem::path& cacheRoot,
                              const CompileOptions& options) {
   std::filesystem::path entry = cacheRoot / fabletContentHash(source, options);
-  if (std::filesystem::exists(entry / kReflection)) return loadCachedFablet(entry);
+  // The cache only saves time: a damaged entry is compiled again and
+  // replaced, and a cache that cannot be written (read-only home, full
+  // disk) does not stop the render.
+  std::error_code ec;
+  if (std::filesystem::exists(entry / kReflection, ec)) {
+    try {
+      return loadCachedFablet(entry);
+    } catch (const InputError&) {
+    }
+  }
   CompiledFablet fablet = compileFablet(source, path, options);
-  storeInCache(fablet, cacheRoot);
+  try {
+    storeInCache(fablet, cacheRoot);
+  } catch (const std::exception&) {
+  }
   return fablet;
 }
 

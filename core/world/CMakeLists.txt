@@ -3,6 +3,8 @@ add_library(openfab_world STATIC
   fab_world.cpp
   json_fields.cpp
   transform.cpp
+  shape_attributes.cpp
+  input_fingerprint.cpp
   world_file.cpp)
 openfab_target_defaults(openfab_world)
 target_link_libraries(openfab_world

@@ -31,6 +31,7 @@ struct Shape {
   std::filesystem::path path;  // empty for meshes built in code
   std::shared_ptr<const geometry::TriangleMesh> mesh;
   geometry::MeshReport report;
+  nlohmann::json attributeRules;  // the .fab "attributes" (shape_attributes.h), kept for saving
 };
 
 // A fablet bound to an object: the OpenFL source and the values of its

@@ -11,6 +11,7 @@
 #include "core/common/error.h"
 #include "core/geometry/mesh_reader.h"
 #include "core/world/json_fields.h"
+#include "core/world/shape_attributes.h"
 #include "core/world/transform.h"
 
 namespace openfab::world {
@@ -89,7 +90,7 @@ Texture loadTexture(const JsonFields& f, const std::filesystem::path& base) {
 }
 
 Shape loadShape(const JsonFields& f, const std::filesystem::path& base, FabWorld& world) {
-  f.allowOnly({"name", "file", "units"});
+  f.allowOnly({"name", "file", "units", "attributes"});
   const std::string name = f.string("name");
   if (world.findShape(name) >= 0) f.fail("name", "shape '" + name + "' is defined twice");
   const auto path = resolve(base, f.string("file"));
@@ -104,7 +105,13 @@ Shape loadShape(const JsonFields& f, const std::filesystem::path& base, FabWorld
   if (scale == 0.0) f.fail("units", "expected mm, cm, m or in, got '" + units + "'");
   if (scale != 1.0)
     for (auto& p : mesh.positions) p *= scale;
+  nlohmann::json rules;
+  if (f.has("attributes")) {
+    rules = f.at("attributes");
+    applyAttributeRules(rules, f.where(), mesh);
+  }
   world.addShape(name, std::move(mesh), path);
+  world.shapes.back().attributeRules = rules;
   return world.shapes.back();
 }
 
@@ -253,7 +260,11 @@ nlohmann::json toJson(const FabWorld& world, const std::filesystem::path& relati
   if (p.supportMaterialId) printer["support_material"] = *p.supportMaterialId;
   j["printer"] = printer;
   for (const auto& t : world.textures) j["textures"].push_back({{"name", t.name}, {"file", rel(t.path)}});
-  for (const auto& s : world.shapes) j["shapes"].push_back({{"name", s.name}, {"file", rel(s.path)}});
+  for (const auto& s : world.shapes) {
+    nlohmann::json shape = {{"name", s.name}, {"file", rel(s.path)}};
+    if (!s.attributeRules.is_null()) shape["attributes"] = s.attributeRules;
+    j["shapes"].push_back(shape);
+  }
   for (const auto& o : world.objects) {
     nlohmann::json obj = {{"name", o.name}, {"shape", world.shapes[o.shape].name}, {"priority", o.priority}};
     std::vector<double> m;

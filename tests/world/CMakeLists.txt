@@ -1,1 +1,1 @@
-openfab_add_gtest(test_world SOURCES world_file_test.cpp mesh_reader_test.cpp LIBS openfab_core)
+openfab_add_gtest(test_world SOURCES world_file_test.cpp mesh_reader_test.cpp shape_attributes_test.cpp LIBS openfab_core)

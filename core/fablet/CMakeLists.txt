@@ -1,0 +1,14 @@
+# The fablet runtime: compiled OpenFL fablets bound to fab world objects and
+# run as the engine's volume stages on the compute device, with the
+# nearest-surface queries and surface attributes they read.
+add_library(openfab_fablet STATIC
+  kernel.cpp
+  texture_binding.cpp
+  nearest_surface.cpp
+  nearest_attributes.cpp
+  fablet_volume_stage.cpp
+  fablet_runtime.cpp)
+openfab_target_defaults(openfab_fablet)
+target_link_libraries(openfab_fablet
+  PUBLIC openfab_engine openfab_openfl openfab_gpu openfab_world openfab_geometry glm::glm nlohmann_json::nlohmann_json
+  PRIVATE openfab_material embree OpenImageIO::OpenImageIO TBB::tbb)

@@ -1,0 +1,109 @@
+#include "core/fablet/fablet_runtime.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/common/error.h"
+#include "core/fablet/fablet_volume_stage.h"
+#include "core/fablet/texture_binding.h"
+#include "core/material/standard_stages.h"
+#include "core/openfl/fablet_cache.h"
+#include "core/openfl/uniform_binder.h"
+
+namespace openfab::fablet {
+namespace {
+
+std::string readSource(const std::filesystem::path& path, const std::string& where) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(where + " fablet field 'file'", "cannot read " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+FabletRuntime::FabletRuntime(RuntimeOptions options) : options_(std::move(options)) {}
+
+engine::StageFactory FabletRuntime::stageFactory(FabletOverrides overrides) {
+  auto self = shared_from_this();
+  return [self, overrides = std::move(overrides)](const world::FabWorld& world, const world::Object& object,
+                                                  std::optional<int> materialId) -> std::unique_ptr<engine::VolumeStage> {
+    if (!object.fablet) return material::makeStandardStage(world, object, materialId);
+    return self->makeStage(world, object, overrides);
+  };
+}
+
+std::shared_ptr<gpu::Device> FabletRuntime::device() {
+  std::lock_guard lock(mutex_);
+  if (!device_) device_ = std::make_shared<gpu::Device>(options_.device);
+  return device_;
+}
+
+std::shared_ptr<const openfl::CompiledFablet> FabletRuntime::compiled(const std::filesystem::path& path,
+                                                                      const FabletOverrides& overrides) {
+  if (auto it = overrides.find(path); it != overrides.end()) return it->second;
+  const std::string source = readSource(path, path.string());
+  const std::string key = openfl::fabletContentHash(source, options_.compile);
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = bySource_.find(key); it != bySource_.end()) return it->second;
+  }
+  auto fablet = std::make_shared<const openfl::CompiledFablet>(
+      options_.cacheRoot.empty() ? openfl::compileFablet(source, path.string(), options_.compile)
+                                 : openfl::compileCached(source, path.string(), options_.cacheRoot, options_.compile));
+  std::lock_guard lock(mutex_);
+  return bySource_.emplace(key, fablet).first->second;
+}
+
+std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWorld& world, const world::Object& object,
+                                                              const FabletOverrides& overrides) {
+  const std::string where = (world.file.empty() ? std::string("fab world") : world.file.string()) + ": object '" +
+                            object.name + "'";
+  const auto fablet = compiled(object.fablet->path, overrides);
+  const nlohmann::json& r = fablet->reflection;
+  if (!fablet->volume)
+    throw InputError(where + " field 'fablet'", "fablet " + fablet->name +
+                                                    " has no @Volume phase, so it cannot give the object's voxels materials");
+
+  nlohmann::json values = object.fablet->uniforms;
+  std::vector<std::uint8_t> uniforms;
+  BoundTextures textures;
+  try {
+    textures = bindTextures(r, values, world, where);
+    uniforms = openfl::packUniforms(r, values, [&](const std::string& name) -> std::optional<int> {
+      for (const auto& m : world.printer.materials)
+        if (m.name == name) return world.printer.slotOf(m.id);
+      return std::nullopt;
+    });
+  } catch (const InputError& e) {
+    // Name the object too: one fablet may be bound by several objects.
+    throw InputError(where, e.what());
+  }
+  textures.writeDescriptors(uniforms);
+
+  const auto gpu = device();
+  const bool usesDistance = r.at("uses_distance").get<bool>();
+  const bool usesNearest = r.at("uses_nearest").get<bool>();
+  std::shared_ptr<const NearestSurface> surface;
+  std::shared_ptr<const NearestAttributes> attributes;
+  if (usesDistance || usesNearest) {
+    const auto& mesh = *world.shapes[object.shape].mesh;
+    std::vector<glm::vec3> placed;
+    placed.reserve(mesh.positions.size());
+    for (const auto& p : world.placedPositions(object)) placed.emplace_back(p);
+    if (usesNearest) {
+      std::unique_ptr<Kernel> surfaceKernel;
+      if (fablet->surface)
+        surfaceKernel = std::make_unique<Kernel>(gpu, *fablet, "surface", options_.voxelsPerDispatch, uniforms, textures.texels);
+      attributes = std::make_shared<const NearestAttributes>(*fablet, mesh, placed, surfaceKernel.get(), where);
+    }
+    surface = std::make_shared<const NearestSurface>(std::move(placed), mesh.triangles);
+  }
+  auto volume = std::make_unique<Kernel>(gpu, *fablet, "volume", options_.voxelsPerDispatch, uniforms, textures.texels);
+  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(),
+                                             usesDistance, std::move(surface), std::move(attributes),
+                                             engine::frameOf(world.printer));
+}
+
+}  // namespace openfab::fablet

@@ -1,0 +1,61 @@
+#pragma once
+// The fablet runtime: turns an object's fablet binding into its volume
+// stage. It compiles the fablet (or takes the compiled fablet from the
+// content-hash cache, thesis chapter 5's staged compilation), binds the
+// uniforms, materials and textures the fab world gives, prepares nearest-
+// surface queries when the fablet uses them, and opens the compute device
+// the first time a fablet needs it: worlds without fablets never touch
+// Vulkan.
+//
+// stageFactory() is the engine::StageFactory the CLI, the exporter and the
+// Studio render with; objects without a fablet get the standard stages
+// (constant materials, property-field grading).
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "core/engine/placed_object.h"
+#include "core/gpu/device.h"
+#include "core/openfl/compiler.h"
+
+namespace openfab::fablet {
+
+struct RuntimeOptions {
+  std::string device;                 // selector for gpu::chooseDevice; empty: the best device
+  std::filesystem::path cacheRoot;    // empty: no disk cache (compile in memory)
+  openfl::CompileOptions compile;
+  std::size_t voxelsPerDispatch = std::size_t(1) << 18;
+};
+
+// Compiled fablets by source path that override what the files say (the
+// Studio's editor buffers, last good build).
+using FabletOverrides = std::map<std::filesystem::path, std::shared_ptr<const openfl::CompiledFablet>>;
+
+// Create with std::make_shared: factories share ownership of the runtime.
+class FabletRuntime : public std::enable_shared_from_this<FabletRuntime> {
+ public:
+  explicit FabletRuntime(RuntimeOptions options = {});
+
+  // Thread-safe; the factory keeps the runtime alive.
+  engine::StageFactory stageFactory(FabletOverrides overrides = {});
+
+  // The device fablets run on, opened on first use. Throws GpuError when
+  // there is no usable Vulkan device.
+  std::shared_ptr<gpu::Device> device();
+
+  std::unique_ptr<engine::VolumeStage> makeStage(const world::FabWorld& world, const world::Object& object,
+                                                 const FabletOverrides& overrides);
+
+ private:
+  std::shared_ptr<const openfl::CompiledFablet> compiled(const std::filesystem::path& path,
+                                                         const FabletOverrides& overrides);
+
+  RuntimeOptions options_;
+  std::mutex mutex_;
+  std::shared_ptr<gpu::Device> device_;
+  std::map<std::string, std::shared_ptr<const openfl::CompiledFablet>> bySource_;  // in-memory compile cache
+};
+
+}  // namespace openfab::fablet

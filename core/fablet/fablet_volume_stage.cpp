@@ -1,0 +1,110 @@
+#include "core/fablet/fablet_volume_stage.h"
+
+#include <bit>
+#include <cstring>
+
+#include <tbb/parallel_for.h>
+
+#include "core/openfl/kernel_abi.h"
+
+namespace openfab::fablet {
+
+FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance,
+                                     std::shared_ptr<const NearestSurface> surface,
+                                     std::shared_ptr<const NearestAttributes> attributes, const voxel::VoxelFrame& frame)
+    : kernel_(std::move(volume)), capacity_(mixtureCapacity), usesDistance_(usesDistance), surface_(std::move(surface)),
+      attributes_(std::move(attributes)), frame_(frame) {}
+
+void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) {
+  // Cut the spans into chunks of at most the kernel's capacity.
+  const std::size_t capacity = kernel_->capacity();
+  std::vector<Piece> pieces;
+  std::size_t inChunk = 0;
+  for (std::size_t s = 0; s < batch.spans.size(); ++s) {
+    const engine::VoxelSpan& span = batch.spans[s];
+    for (std::int32_t x = span.x0; x < span.x1;) {
+      const std::int32_t n = static_cast<std::int32_t>(std::min<std::size_t>(span.x1 - x, capacity - inChunk));
+      pieces.push_back({s, x, x + n, inChunk});
+      inChunk += n;
+      x += n;
+      if (inChunk == capacity) {
+        runChunk(batch, pieces, inChunk, out);
+        pieces.clear();
+        inChunk = 0;
+      }
+    }
+  }
+  if (inChunk > 0) runChunk(batch, pieces, inChunk, out);
+}
+
+void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piece& piece) {
+  const engine::VoxelSpan& span = batch.spans[piece.span];
+  const engine::SlabInfo& slab = batch.slab;
+  const std::uint32_t stride = kernel_->elementWords("nearest");
+  std::uint32_t* records = kernel_->words("nearest").data();
+  const float y = static_cast<float>(frame_.centreMm(slab.originRow + span.row, 1));
+  const float z = static_cast<float>(frame_.centreMm(slab.firstLayer + span.layer, 2));
+  const float step = static_cast<float>(frame_.voxelSizeMm.x);
+  float radius = std::numeric_limits<float>::infinity();
+  for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
+    const glm::vec3 p(static_cast<float>(frame_.centreMm(slab.originColumn + x, 0)), y, z);
+    const NearestPoint hit = surface_->query(p, radius);
+    // The next voxel is one step away, so its distance is at most this one
+    // plus the step (1-Lipschitz); the margin covers float rounding.
+    radius = (hit.distance + step) * 1.0001f + 1e-5f;
+    std::uint32_t* r = records + (piece.first + std::size_t(x - piece.x0)) * stride;
+    if (usesDistance_) {
+      r[0] = std::bit_cast<std::uint32_t>(hit.point.x);
+      r[1] = std::bit_cast<std::uint32_t>(hit.point.y);
+      r[2] = std::bit_cast<std::uint32_t>(hit.point.z);
+      // The voxel is one the object owns, so it is inside: distance <= 0.
+      r[3] = std::bit_cast<std::uint32_t>(-hit.distance);
+    }
+    if (attributes_) attributes_->write(hit, r);
+  }
+}
+
+void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::vector<Piece>& pieces,
+                                 std::size_t voxels, engine::MixtureGrid& out) {
+  const engine::SlabInfo& slab = batch.slab;
+  std::int32_t* items = reinterpret_cast<std::int32_t*>(kernel_->words("items").data());
+  const bool nearest = surface_ != nullptr;
+  tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
+    const Piece& piece = pieces[i];
+    const engine::VoxelSpan& span = batch.spans[piece.span];
+    for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
+      std::int32_t* item = items + 4 * (piece.first + std::size_t(x - piece.x0));
+      item[0] = slab.originColumn + x;
+      item[1] = slab.originRow + span.row;
+      item[2] = slab.firstLayer + span.layer;
+      item[3] = 0;
+    }
+    if (nearest) fillNearest(batch, piece);
+  });
+
+  // voxelCenter = origin + (voxelIndex + 0.5) * voxelSize with the global
+  // voxel index: the lattice origin is the build volume's corner.
+  float push[(openfl::abi::kVolumePushBytes - gpu::kDispatchHeaderBytes) / 4] = {};
+  const std::size_t sizeAt = (openfl::abi::kVolumeVoxelSizeOffset - gpu::kDispatchHeaderBytes) / 4;
+  for (int a = 0; a < 3; ++a) push[sizeAt + a] = static_cast<float>(frame_.voxelSizeMm[a]);
+  kernel_->run(static_cast<std::uint32_t>(voxels), std::as_bytes(std::span(push)));
+
+  const std::uint32_t* records = kernel_->words("output").data();
+  const std::size_t k = static_cast<std::size_t>(capacity_);
+  tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
+    const Piece& piece = pieces[i];
+    const engine::VoxelSpan& span = batch.spans[piece.span];
+    engine::MaterialSlot slots[openfl::abi::kMaxMixtureEntries];
+    float amounts[openfl::abi::kMaxMixtureEntries];
+    for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
+      const std::uint32_t* r = records + 2 * k * (piece.first + std::size_t(x - piece.x0));
+      for (std::size_t e = 0; e < k; ++e) {
+        slots[e] = static_cast<engine::MaterialSlot>(r[e]);
+        amounts[e] = std::bit_cast<float>(r[k + e]);
+      }
+      out.set(slab.index(span.layer, span.row, x), std::span(slots, k), std::span(amounts, k));
+    }
+  });
+}
+
+}  // namespace openfab::fablet

@@ -1,0 +1,55 @@
+#pragma once
+// The volume phase of a fablet (thesis §4.5): for every voxel an object owns
+// after priority, the fablet's @Volume kernel returns a material
+// composition, which becomes the voxel's mixture (normalised to fill the
+// voxel; empty means void).
+//
+// Per batch of the engine the stage
+//   1. lists the voxels chunk by chunk (the kernel's buffers hold a fixed
+//      number of voxels, so memory does not grow with the print),
+//   2. fills each voxel's nearest record when the fablet uses distance() or
+//      @nearest varyings (nearest_surface.h, chained along each span),
+//   3. runs the kernel on the device (a GPU, or lavapipe on the CPU),
+//   4. copies the compositions into the slab's mixture grid.
+// Voxels are processed in span order and every step is a pure function of
+// the voxel, so the result is the same whatever the thread count.
+#include <memory>
+
+#include "core/engine/volume_stage.h"
+#include "core/fablet/kernel.h"
+#include "core/fablet/nearest_attributes.h"
+#include "core/fablet/nearest_surface.h"
+#include "core/voxel/voxel_frame.h"
+
+namespace openfab::fablet {
+
+class FabletVolumeStage final : public engine::VolumeStage {
+ public:
+  // `surface` and `attributes` may be null when the fablet reads neither
+  // distance() nor @nearest varyings.
+  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance,
+                    std::shared_ptr<const NearestSurface> surface, std::shared_ptr<const NearestAttributes> attributes,
+                    const voxel::VoxelFrame& frame);
+
+  int maxMaterials() const override { return capacity_; }
+  void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override;
+
+ private:
+  struct Piece {
+    std::size_t span;
+    std::int32_t x0, x1;
+    std::size_t first;  // index of its first voxel in the chunk
+  };
+  void runChunk(const engine::VolumeBatch& batch, const std::vector<Piece>& pieces, std::size_t voxels,
+                engine::MixtureGrid& out);
+  void fillNearest(const engine::VolumeBatch& batch, const Piece& piece);
+
+  std::unique_ptr<Kernel> kernel_;
+  int capacity_;
+  bool usesDistance_;
+  std::shared_ptr<const NearestSurface> surface_;
+  std::shared_ptr<const NearestAttributes> attributes_;
+  voxel::VoxelFrame frame_;
+};
+
+}  // namespace openfab::fablet

@@ -1,0 +1,57 @@
+#pragma once
+// One compiled OpenFL module made ready to run on a device: its pipeline,
+// built from the module's reflection (bindings, push constants), and one
+// buffer per binding role. Per-element buffers hold a fixed number of
+// elements, so a kernel's memory is known when it is made and does not grow
+// with the print; callers run larger batches chunk by chunk.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/gpu/device.h"
+#include "core/openfl/compiler.h"
+
+namespace openfab::fablet {
+
+class Kernel {
+ public:
+  // `phase` is openfl::Phase's module name in reflection ("surface" or
+  // "volume"); `uniforms` the packed uniform buffer, `texels` the texture
+  // buffer.
+  Kernel(std::shared_ptr<gpu::Device> device, const openfl::CompiledFablet& fablet, const std::string& phase,
+         std::size_t elementCapacity, std::span<const std::uint8_t> uniforms, std::span<const std::uint32_t> texels);
+
+  std::size_t capacity() const { return capacity_; }
+  bool has(const std::string& role) const;
+  // Words per element of a per-element role.
+  std::uint32_t elementWords(const std::string& role) const;
+  // The mapped buffer of a role; per-element ones hold capacity() elements.
+  std::span<std::uint32_t> words(const std::string& role);
+  std::span<float> floats(const std::string& role);
+
+  // Runs `count` <= capacity() elements; `push` follows the dispatch header.
+  // Throws the InputError of a runaway loop or an overfull voxel, naming the
+  // fablet, the phase and the element.
+  void run(std::uint32_t count, std::span<const std::byte> push = {});
+
+  std::size_t bytes() const;
+
+ private:
+  int index(const std::string& role) const;
+
+  std::shared_ptr<gpu::Device> device_;
+  std::shared_ptr<const gpu::ComputePipeline> pipeline_;
+  std::string fablet_, phase_;
+  std::uint32_t loopLimit_;
+  std::size_t capacity_;
+  std::vector<std::string> roles_;
+  std::vector<std::uint32_t> elementWords_;
+  std::vector<gpu::Buffer> buffers_;
+  std::vector<gpu::BufferBinding> bindings_;
+};
+
+}  // namespace openfab::fablet

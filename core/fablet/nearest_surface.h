@@ -1,0 +1,60 @@
+#pragma once
+// Nearest-surface queries for the volume phase (thesis §4.5, §6.1 "Nearest
+// query acceleration"): for a voxel centre, the closest point of the
+// object's surface, its triangle and barycentric coordinates.
+//
+// Queries go through an Embree BVH (rtcPointQuery) with a search radius
+// the caller bounds. An unbounded query costs about 8 us; but distance is
+// 1-Lipschitz, |d(p) - d(q)| <= |p - q|, so the distance of the previous
+// voxel of a run plus the step between them bounds the next query, and a
+// bounded query visits only the few BVH nodes near the answer. VoxelSpan
+// runs make that chaining natural (fablet_volume_stage.cpp).
+//
+// Until the geometry stages land (micropolygons, displacement), the surface
+// is the object's undisplaced mesh in printer millimetres.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace openfab::fablet {
+
+struct NearestPoint {
+  glm::vec3 point{0.0f};
+  float distance = std::numeric_limits<float>::infinity();  // unsigned
+  std::uint32_t triangle = 0;
+  glm::vec3 weights{1.0f, 0.0f, 0.0f};  // barycentric weights of the triangle's corners
+};
+
+class NearestSurface {
+ public:
+  NearestSurface(std::vector<glm::vec3> positions, std::vector<std::array<std::uint32_t, 3>> triangles);
+  ~NearestSurface();
+  NearestSurface(const NearestSurface&) = delete;
+  NearestSurface& operator=(const NearestSurface&) = delete;
+
+  // The nearest surface point to `p`, searched within `radius` (infinity
+  // when nothing is known). A radius below the true distance, which float
+  // rounding of a Lipschitz bound can give, costs a second, unbounded
+  // query. Thread-safe.
+  NearestPoint query(const glm::vec3& p, float radius = std::numeric_limits<float>::infinity()) const;
+
+  std::size_t triangleCount() const { return triangles_.size(); }
+  std::size_t bytes() const;
+
+  // The closest point of triangle (a, b, c) to p, with its barycentric
+  // weights (Ericson, Real-Time Collision Detection §5.1.5).
+  static NearestPoint closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+
+ private:
+  struct Scene;
+  std::vector<glm::vec3> positions_;
+  std::vector<std::array<std::uint32_t, 3>> triangles_;
+  std::unique_ptr<Scene> scene_;
+};
+
+}  // namespace openfab::fablet

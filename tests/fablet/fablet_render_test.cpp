@@ -1,0 +1,190 @@
+// Fablets that read the surface: MagicPostcard's front face takes the
+// foreground image down to textureDepth (thesis §5.1), and @nearest uv on
+// the textured spot mesh equals the brute-force nearest uv.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <fstream>
+
+#include "core/engine/render.h"
+#include "core/fablet/fablet_runtime.h"
+#include "core/fablet/nearest_surface.h"
+#include "core/fablet/texture_binding.h"
+#include "core/geometry/mesh_reader.h"
+#include "core/gpu/reference/texture.h"
+#include "core/world/shape_attributes.h"
+#include "core/world/world_file.h"
+#include "tests/support/test_worlds.h"
+
+namespace openfab::fablet {
+namespace {
+
+std::shared_ptr<FabletRuntime> runtime() {
+  RuntimeOptions options;
+  if (const char* d = std::getenv("OPENFAB_TEST_DEVICE")) options.device = d;
+  return std::make_shared<FabletRuntime>(options);
+}
+
+const std::string kSamples = OPENFAB_SAMPLES;
+
+// A 20 x 20 x 2 mm card at 100 DPI, 0.1 mm layers: 79 x 79 x 20 voxels.
+world::FabWorld postcardWorld() {
+  world::FabWorld w = testing::emptyWorld(100, 0.1, {40, 40, 10});
+  w.textures.push_back({"spot", kSamples + "/meshes/spot_texture.png", 1024, 1024, 3});
+  geometry::TriangleMesh card = testing::boxMesh({0, 0, 0}, {20, 20, 2});
+  world::applyAttributeRules(nlohmann::json::parse(R"({"uv": {"project": "xy"},
+      "face": {"by_normal": [[0, 0, 1], [0, 0, -1]], "otherwise": 2}})"),
+                             "card", card);
+  world::Object o;
+  o.name = "postcard";
+  o.shape = w.addShape("card", std::move(card));
+  o.transform = world::composeTransform(glm::dvec3(1), glm::dvec3(0), {5, 5, 0});
+  o.fablet = world::FabletBinding{
+      kSamples + "/fablets/MagicPostcard.ofl",
+      {{"border", {0.05, 0.05}}, {"textureDepth", 0.3}, {"maxThickness", 1.0}, {"fg", "spot"}, {"bg", "spot"},
+       {"white", "a"}, {"black", "b"}}};
+  w.addObject(o);
+  return w;
+}
+
+TEST(FabletRender, MagicPostcardFrontFaceCarriesTheForegroundToTextureDepth) {
+  const world::FabWorld w = postcardWorld();
+  engine::RenderOptions options;
+  options.dither = "threshold";
+  options.support = false;
+  options.stages = runtime()->stageFactory();
+  testing::MemorySink sink;
+  engine::render(w, options, sink);
+  ASSERT_EQ(sink.layers().size(), 20u);
+
+  // The expected front: white = L, black = 1 - L with L the red channel of
+  // the image at the voxel's uv; threshold dithering makes it black where L < 0.5.
+  nlohmann::json values = w.objects[0].fablet->uniforms;
+  nlohmann::json reflection = {{"uniforms", {{{"name", "fg"}, {"kind", "texture2d"}, {"offset", 0}}}}};
+  const BoundTextures fg = bindTextures(reflection, values, w, "test");
+  const auto& d = fg.descriptors[0].second;
+  const gpu::reference::Texture texture{fg.texels, d[0], d[1], d[2], 1, d[3], gpu::reference::Wrap::Clamp};
+
+  const double voxel = 25.4 / 100;
+  int front = 0, agree = 0, blackBelow = 0;
+  for (const auto& [layer, slots] : sink.layers()) {
+    const double depth = 2.0 - (layer + 0.5) * 0.1;
+    for (int j = 0; j < sink.info().height; ++j)
+      for (int i = 0; i < sink.info().width; ++i) {
+        const int slot = sink.at(i + sink.info().originVoxel[0], j + sink.info().originVoxel[1], layer);
+        if (slot == 0) continue;
+        const double x = (i + sink.info().originVoxel[0] + 0.5) * voxel - 5, y = (j + sink.info().originVoxel[1] + 0.5) * voxel - 5;
+        const double side = std::min({x, y, 20 - x, 20 - y});
+        if (depth > 0.3 || side < depth) {
+          blackBelow += slot == 2;  // deeper than textureDepth, or nearest to a side: plain white
+          continue;
+        }
+        const float L = gpu::reference::textureBilinear(texture, glm::vec2(x / 20, y / 20), 0).r;
+        ++front;
+        agree += (slot == 2) == (L < 0.5f);
+      }
+  }
+  EXPECT_EQ(blackBelow, 0);
+  EXPECT_GT(front, 3 * 70 * 70);  // three layers within 0.3 mm of the front
+  EXPECT_GE(agree, front * 0.995) << agree << " of " << front;
+  EXPECT_GT(sink.count(2), 600);  // the spot texture's black patches (about 8 % of the front)
+}
+
+TEST(FabletRender, NearestUvOnTheSpotMeshMatchesBruteForce) {
+  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_render";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "uv.ofl";
+  // The nearest u comes back as material a's share.
+  std::ofstream(path) << "fablet Uv { @uniform { Material a; Material b; }\n"
+                         "@Volume(@varying { VolumeAttributes attr, @nearest float2 uv }) {\n"
+                         "  MaterialComposition mc; mc.Set(a, uv.x); mc.Set(b, 1.0 - uv.x); return mc; } }\n";
+  world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
+  world::Object o;
+  o.name = "spot";
+  o.shape = w.addShape("spot", geometry::readMeshFile(kSamples + "/meshes/spot.obj"));
+  o.transform = world::composeTransform(glm::dvec3(15), glm::dvec3(0), {20, 20, 20});
+  o.fablet = world::FabletBinding{path, {{"a", "a"}, {"b", "b"}}};
+  w.addObject(o);
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+
+  // Brute force over the placed mesh.
+  const auto& mesh = *w.shapes[0].mesh;
+  const geometry::CornerAttribute* uv = mesh.findAttribute("uv");
+  ASSERT_NE(uv, nullptr);
+  std::vector<glm::vec3> placed;
+  for (const auto& p : w.placedPositions(w.objects[0])) placed.emplace_back(p);
+
+  engine::SlabInfo slab;
+  slab.columns = 80;
+  slab.rows = 1;
+  slab.layers = 1;
+  slab.originColumn = 40;
+  slab.frame = engine::frameOf(w.printer);
+  int checked = 0, agree = 0;
+  for (int row = 60; row < 100; row += 8)
+    for (int layer = 60; layer < 100; layer += 8) {
+      slab.originRow = row;
+      slab.firstLayer = layer;
+      const std::vector<engine::VoxelSpan> spans = {{0, 0, 0, slab.columns}};
+      engine::MixtureGrid mixtures(slab.voxelCount(), 2);
+      stage->evaluate({slab, spans}, mixtures);
+      for (int x = 0; x < slab.columns; ++x) {
+        const glm::vec3 p(slab.frame.centreMm(slab.originColumn + x, 0), slab.frame.centreMm(row, 1),
+                          slab.frame.centreMm(layer, 2));
+        NearestPoint best;
+        for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+          const auto& tri = mesh.triangles[t];
+          NearestPoint c = NearestSurface::closestOnTriangle(p, placed[tri[0]], placed[tri[1]], placed[tri[2]]);
+          if (c.distance < best.distance) {
+            c.triangle = t;
+            best = c;
+          }
+        }
+        float u = 0;
+        for (int c = 0; c < 3; ++c) u += best.weights[c] * std::bit_cast<float>(uv->corner(best.triangle, c)[0]);
+        float got = 0;
+        for (int e = 0; e < mixtures.size(x); ++e)
+          if (mixtures.materials(x)[e] == 1) got = mixtures.quantities(x)[e];
+        ++checked;
+        agree += std::abs(got - u) < 1e-3f;
+      }
+    }
+  EXPECT_EQ(checked, 25 * 80);
+  // Equidistant triangles on different sides of a texture seam may give
+  // different uv; those are rare.
+  EXPECT_GE(agree, checked * 0.99) << agree << " of " << checked;
+}
+
+TEST(FabletRender, MissingMeshAttributeIsNamed) {
+  world::FabWorld w = postcardWorld();
+  w.shapes[0].mesh = std::make_shared<geometry::TriangleMesh>(testing::boxMesh({0, 0, 0}, {20, 20, 2}));
+  try {
+    runtime()->makeStage(w, w.objects[0], {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("object 'postcard'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mesh attribute 'uv'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FabletRender, UnknownTextureIsNamed) {
+  world::FabWorld w = postcardWorld();
+  w.objects[0].fablet->uniforms["bg"] = "nosuch";
+  try {
+    runtime()->makeStage(w, w.objects[0], {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("uniform 'bg'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown texture 'nosuch'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FabletRender, SampleWorldsLoadAndBind) {
+  for (const char* sample : {"magic-postcard.fab", "marble-bunny.fab"}) {
+    const world::FabWorld w = world::loadFabWorld(kSamples + "/" + sample);
+    for (const auto& o : w.objects) EXPECT_NE(runtime()->makeStage(w, o, {}), nullptr) << sample;
+  }
+}
+
+}  // namespace
+}  // namespace openfab::fablet

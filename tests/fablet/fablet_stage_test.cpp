@@ -1,0 +1,167 @@
+// Fablets as volume stages: the Marble fablet's mixtures equal the C++
+// reference of its noise, and bad bindings are reported with the object and
+// the field.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/common/error.h"
+#include "core/engine/render.h"
+#include "core/fablet/fablet_runtime.h"
+#include "core/gpu/reference/noise.h"
+#include "tests/support/test_worlds.h"
+
+namespace openfab::fablet {
+namespace {
+
+std::shared_ptr<FabletRuntime> runtime(std::uint32_t loopLimit = openfl::abi::kDefaultLoopLimit) {
+  RuntimeOptions options;
+  if (const char* d = std::getenv("OPENFAB_TEST_DEVICE")) options.device = d;
+  options.compile.loopLimit = loopLimit;
+  options.voxelsPerDispatch = 1000;  // several chunks even for small tests
+  return std::make_shared<FabletRuntime>(options);
+}
+
+world::FabWorld marbleWorld(nlohmann::json uniforms) {
+  world::FabWorld w = testing::emptyWorld(100, 0.2, {60, 60, 60});
+  world::Object o;
+  o.name = "block";
+  o.shape = w.addShape("block", testing::boxMesh({10, 10, 0}, {14, 13, 3}));
+  o.fablet = world::FabletBinding{std::string(OPENFAB_SAMPLES) + "/fablets/Marble.ofl", std::move(uniforms)};
+  w.addObject(o);
+  return w;
+}
+
+const nlohmann::json kMarble = {{"light", "a"}, {"dark", "c"}, {"scale", 1.7}, {"distortion", 4.0}};
+
+std::string errorOf(const world::FabWorld& w, std::shared_ptr<FabletRuntime> rt = runtime()) {
+  try {
+    rt->makeStage(w, w.objects[0], {});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(FabletStage, MarbleMixturesMatchTheCppReference) {
+  const world::FabWorld w = marbleWorld(kMarble);
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  ASSERT_EQ(stage->maxMaterials(), 2);
+
+  engine::SlabInfo slab;
+  slab.columns = 20;
+  slab.rows = 15;
+  slab.layers = 4;
+  slab.originColumn = 37;
+  slab.originRow = 38;
+  slab.firstLayer = 3;
+  slab.frame = engine::frameOf(w.printer);
+  std::vector<engine::VoxelSpan> spans;
+  for (int z = 0; z < slab.layers; ++z)
+    for (int y = 0; y < slab.rows; y += 2) spans.push_back({z, y, 1 + y % 3, slab.columns - 1});
+  engine::MixtureGrid mixtures(slab.voxelCount(), 2);
+  stage->evaluate({slab, spans}, mixtures);
+
+  int checked = 0;
+  float worst = 0;
+  for (const auto& s : spans)
+    for (int x = s.x0; x < s.x1; ++x) {
+      const std::size_t v = slab.index(s.layer, s.row, x);
+      // The voxel centre as the kernel computes it: (index + 0.5) * size in float.
+      const glm::vec3 index(slab.originColumn + x, slab.originRow + s.row, slab.firstLayer + s.layer);
+      const glm::vec3 p = (index + 0.5f) * glm::vec3(slab.frame.voxelSizeMm);
+      const float vein = 0.5f + 0.5f * std::sin(p.x * 1.7f + 4.0f * gpu::reference::turbulence(p * 1.7f, 3, 2.0f, 0.5f));
+      float light = 0, dark = 0;
+      for (int e = 0; e < mixtures.size(v); ++e) {
+        if (mixtures.materials(v)[e] == 1) light = mixtures.quantities(v)[e];
+        if (mixtures.materials(v)[e] == 3) dark = mixtures.quantities(v)[e];
+      }
+      worst = std::max({worst, std::abs(light - vein), std::abs(dark - (1 - vein))});
+      ++checked;
+    }
+  EXPECT_GT(checked, 500);
+  EXPECT_LT(worst, 1e-5f);
+  // Voxels outside the spans are untouched (void).
+  EXPECT_EQ(mixtures.size(slab.index(0, 1, 5)), 0);
+}
+
+TEST(FabletStage, RendersThroughTheEngineIdenticallyOnOneAndTwoThreads) {
+  const world::FabWorld w = marbleWorld(kMarble);
+  std::vector<std::map<int, std::vector<std::uint8_t>>> results;
+  for (int threads : {1, 2}) {
+    engine::RenderOptions options;
+    options.threads = threads;
+    options.dither = "floyd-steinberg";
+    options.stages = runtime()->stageFactory();
+    testing::MemorySink sink;
+    engine::render(w, options, sink);
+    EXPECT_GT(sink.count(1), 1000);
+    EXPECT_GT(sink.count(3), 1000);
+    EXPECT_EQ(sink.count(2), 0);
+    results.push_back(sink.layers());
+  }
+  EXPECT_EQ(results[0], results[1]);
+}
+
+TEST(FabletStage, BindingErrorsNameTheObjectAndTheUniform) {
+  nlohmann::json missing = kMarble;
+  missing.erase("scale");
+  EXPECT_NE(errorOf(marbleWorld(missing)).find("object 'block'"), std::string::npos) << errorOf(marbleWorld(missing));
+  EXPECT_NE(errorOf(marbleWorld(missing)).find("uniform 'scale'"), std::string::npos);
+
+  nlohmann::json wrongMaterial = kMarble;
+  wrongMaterial["dark"] = "gold";
+  EXPECT_NE(errorOf(marbleWorld(wrongMaterial)).find("'gold' is not a material of the printer"), std::string::npos);
+
+  nlohmann::json unknown = kMarble;
+  unknown["sclae"] = 1;
+  EXPECT_NE(errorOf(marbleWorld(unknown)).find("uniform 'sclae'"), std::string::npos);
+}
+
+TEST(FabletStage, CompileErrorsNameTheFabletFileAndLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_stage";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "broken.ofl";
+  std::ofstream(path) << "fablet Broken {\n  @Volume(@varying { VolumeAttributes attr }) {\n    return nope;\n  }\n}\n";
+  world::FabWorld w = marbleWorld({});
+  w.objects[0].fablet->path = path;
+  const std::string e = errorOf(w);
+  EXPECT_NE(e.find("broken.ofl:3:12"), std::string::npos) << e;
+  EXPECT_NE(e.find("nope"), std::string::npos) << e;
+}
+
+TEST(FabletStage, SurfaceOnlyFabletCannotFillVoxels) {
+  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_stage";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "surface_only.ofl";
+  std::ofstream(path) << "fablet Bump {\n  @Surface(@varying { SurfaceAttributes attr }) { return attr.n * 0.1; }\n}\n";
+  world::FabWorld w = marbleWorld({});
+  w.objects[0].fablet->path = path;
+  EXPECT_NE(errorOf(w).find("has no @Volume phase"), std::string::npos) << errorOf(w);
+}
+
+TEST(FabletStage, RunawayLoopInARenderIsReportedNamingTheFablet) {
+  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_stage";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "spin.ofl";
+  std::ofstream(path) << "fablet Spin { @uniform { Material m; }\n"
+                         "@Volume(@varying { VolumeAttributes attr }) {\n"
+                         "  float x = attr.voxelCenter.x;\n"
+                         "  while (x > -1.0) { x += 1.0; }\n"
+                         "  MaterialComposition mc; mc.Set(m, 1); return mc; } }\n";
+  world::FabWorld w = marbleWorld({{"m", "a"}});
+  w.objects[0].fablet->path = path;
+  engine::RenderOptions options;
+  options.stages = runtime(5000)->stageFactory();
+  testing::MemorySink sink;
+  try {
+    engine::render(w, options, sink);
+    FAIL() << "a runaway loop must be reported";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("fablet Spin, @Volume"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than 5000 iterations"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace openfab::fablet
