@@ -24,12 +24,15 @@ RTCDevice embreeDevice() {
 struct QueryState {
   const std::vector<glm::vec3>* positions;
   const std::vector<std::array<std::uint32_t, 3>>* triangles;
+  const std::vector<glm::vec4>* planes;
   glm::vec3 p;
   NearestPoint best;
 };
 
 bool visitTriangle(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
+  const glm::vec4& plane = (*s->planes)[args->primID];
+  if (std::abs(glm::dot(glm::vec3(plane), s->p) - plane.w) > s->best.distance) return false;
   const auto& t = (*s->triangles)[args->primID];
   const auto& pos = *s->positions;
   NearestPoint c = NearestSurface::closestOnTriangle(s->p, pos[t[0]], pos[t[1]], pos[t[2]]);
@@ -57,6 +60,14 @@ struct NearestSurface::Scene {
 
 NearestSurface::NearestSurface(std::vector<glm::vec3> positions, std::vector<std::array<std::uint32_t, 3>> triangles)
     : positions_(std::move(positions)), triangles_(std::move(triangles)), scene_(std::make_unique<Scene>()) {
+  planes_.reserve(triangles_.size());
+  for (const auto& t : triangles_) {
+    const glm::vec3 a = positions_[t[0]];
+    const glm::vec3 n = glm::cross(positions_[t[1]] - a, positions_[t[2]] - a);
+    const float length = glm::length(n);
+    // A degenerate triangle has no plane: never reject it.
+    planes_.push_back(length > 0 ? glm::vec4(n / length, glm::dot(n / length, a)) : glm::vec4(0.0f));
+  }
   RTCDevice device = embreeDevice();
   scene_->scene = rtcNewScene(device);
   rtcSetSceneBuildQuality(scene_->scene, RTC_BUILD_QUALITY_HIGH);
@@ -78,11 +89,12 @@ NearestSurface::~NearestSurface() = default;
 
 std::size_t NearestSurface::bytes() const {
   // Embree's BVH is about as large as the triangles it indexes.
-  return positions_.capacity() * sizeof(glm::vec3) + 2 * triangles_.capacity() * sizeof(triangles_[0]);
+  return positions_.capacity() * sizeof(glm::vec3) + 2 * triangles_.capacity() * sizeof(triangles_[0]) +
+         planes_.capacity() * sizeof(glm::vec4);
 }
 
 NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
-  QueryState state{&positions_, &triangles_, p, {}};
+  QueryState state{&positions_, &triangles_, &planes_, p, {}};
   RTCPointQuery q;
   q.x = p.x;
   q.y = p.y;

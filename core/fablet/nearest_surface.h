@@ -20,6 +20,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace openfab::fablet {
 
@@ -54,6 +55,10 @@ class NearestSurface {
   struct Scene;
   std::vector<glm::vec3> positions_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
+  // Unit normal and offset of each triangle's plane: a triangle whose plane
+  // is farther than the best point so far cannot hold a nearer one, which
+  // rejects most candidates before the full closest-point test.
+  std::vector<glm::vec4> planes_;
   std::unique_ptr<Scene> scene_;
 };
 
