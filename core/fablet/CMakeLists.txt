@@ -5,6 +5,7 @@ add_library(openfab_fablet STATIC
   kernel.cpp
   texture_binding.cpp
   nearest_surface.cpp
+  nearest_cells.cpp
   nearest_attributes.cpp
   fablet_volume_stage.cpp
   fablet_runtime.cpp)

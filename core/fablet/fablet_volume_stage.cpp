@@ -13,7 +13,9 @@ FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixture
                                      std::shared_ptr<const NearestSurface> surface,
                                      std::shared_ptr<const NearestAttributes> attributes, const voxel::VoxelFrame& frame)
     : kernel_(std::move(volume)), capacity_(mixtureCapacity), usesDistance_(usesDistance), surface_(std::move(surface)),
-      attributes_(std::move(attributes)), frame_(frame) {}
+      attributes_(std::move(attributes)), frame_(frame) {
+  if (surface_) cells_ = std::make_unique<NearestCells>(*surface_, frame_);
+}
 
 void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) {
   // Cut the spans into chunks of at most the kernel's capacity.
@@ -42,16 +44,9 @@ void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piec
   const engine::SlabInfo& slab = batch.slab;
   const std::uint32_t stride = kernel_->elementWords("nearest");
   std::uint32_t* records = kernel_->words("nearest").data();
-  const float y = static_cast<float>(frame_.centreMm(slab.originRow + span.row, 1));
-  const float z = static_cast<float>(frame_.centreMm(slab.firstLayer + span.layer, 2));
-  const float step = static_cast<float>(frame_.voxelSizeMm.x);
-  float radius = std::numeric_limits<float>::infinity();
   for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
-    const glm::vec3 p(static_cast<float>(frame_.centreMm(slab.originColumn + x, 0)), y, z);
-    const NearestPoint hit = surface_->query(p, radius);
-    // The next voxel is one step away, so its distance is at most this one
-    // plus the step (1-Lipschitz); the margin covers float rounding.
-    radius = (hit.distance + step) * 1.0001f + 1e-5f;
+    const NearestPoint hit =
+        cells_->query({slab.originColumn + x, slab.originRow + span.row, slab.firstLayer + span.layer});
     std::uint32_t* r = records + (piece.first + std::size_t(x - piece.x0)) * stride;
     if (usesDistance_) {
       r[0] = std::bit_cast<std::uint32_t>(hit.point.x);
@@ -69,6 +64,18 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
   const engine::SlabInfo& slab = batch.slab;
   std::int32_t* items = reinterpret_cast<std::int32_t*>(kernel_->words("items").data());
   const bool nearest = surface_ != nullptr;
+  if (nearest) {
+    // One voxel per cell a piece crosses is enough to name the cells.
+    std::vector<glm::ivec3> corners;
+    for (const Piece& piece : pieces) {
+      const engine::VoxelSpan& span = batch.spans[piece.span];
+      const int y = slab.originRow + span.row, z = slab.firstLayer + span.layer;
+      for (std::int32_t x = slab.originColumn + piece.x0, end = slab.originColumn + piece.x1; x < end;
+           x = ((x >> NearestCells::kCellBits) + 1) << NearestCells::kCellBits)
+        corners.push_back({x, y, z});
+    }
+    cells_->prepare(corners);
+  }
   tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
     const Piece& piece = pieces[i];
     const engine::VoxelSpan& span = batch.spans[piece.span];

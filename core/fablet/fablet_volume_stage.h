@@ -8,7 +8,8 @@
 //   1. lists the voxels chunk by chunk (the kernel's buffers hold a fixed
 //      number of voxels, so memory does not grow with the print),
 //   2. fills each voxel's nearest record when the fablet uses distance() or
-//      @nearest varyings (nearest_surface.h, chained along each span),
+//      @nearest varyings (nearest_cells.h: exact, a few triangle tests per
+//      voxel),
 //   3. runs the kernel on the device (a GPU, or lavapipe on the CPU),
 //   4. copies the compositions into the slab's mixture grid.
 // Voxels are processed in span order and every step is a pure function of
@@ -18,6 +19,7 @@
 #include "core/engine/volume_stage.h"
 #include "core/fablet/kernel.h"
 #include "core/fablet/nearest_attributes.h"
+#include "core/fablet/nearest_cells.h"
 #include "core/fablet/nearest_surface.h"
 #include "core/voxel/voxel_frame.h"
 
@@ -49,6 +51,7 @@ class FabletVolumeStage final : public engine::VolumeStage {
   bool usesDistance_;
   std::shared_ptr<const NearestSurface> surface_;
   std::shared_ptr<const NearestAttributes> attributes_;
+  std::unique_ptr<NearestCells> cells_;  // when surface_ is set
   voxel::VoxelFrame frame_;
 };
 

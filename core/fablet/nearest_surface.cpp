@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -22,30 +23,25 @@ RTCDevice embreeDevice() {
 }
 
 struct QueryState {
-  const std::vector<glm::vec3>* positions;
-  const std::vector<std::array<std::uint32_t, 3>>* triangles;
-  const std::vector<glm::vec4>* planes;
+  const NearestSurface* surface;
   glm::vec3 p;
   NearestPoint best;
 };
 
-bool visitTriangle(RTCPointQueryFunctionArguments* args) {
-  auto* s = static_cast<QueryState*>(args->userPtr);
-  const glm::vec4& plane = (*s->planes)[args->primID];
-  if (std::abs(glm::dot(glm::vec3(plane), s->p) - plane.w) > s->best.distance) return false;
+struct CollectState {
+  const std::vector<glm::vec3>* positions;
+  const std::vector<std::array<std::uint32_t, 3>>* triangles;
+  glm::vec3 c;
+  float radius;
+  std::vector<NearestSurface::Candidate>* out;
+};
+
+bool collectTriangle(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<CollectState*>(args->userPtr);
   const auto& t = (*s->triangles)[args->primID];
   const auto& pos = *s->positions;
-  NearestPoint c = NearestSurface::closestOnTriangle(s->p, pos[t[0]], pos[t[1]], pos[t[2]]);
-  // Ties go to the lower triangle index, so the answer does not depend on
-  // the BVH's traversal order.
-  if (c.distance < s->best.distance || (c.distance == s->best.distance && args->primID < s->best.triangle)) {
-    c.triangle = args->primID;
-    s->best = c;
-    if (c.distance < args->query->radius) {
-      args->query->radius = c.distance;
-      return true;
-    }
-  }
+  const float d = NearestSurface::closestOnTriangle(s->c, pos[t[0]], pos[t[1]], pos[t[2]]).distance;
+  if (d <= s->radius) s->out->push_back({d, args->primID});
   return false;
 }
 
@@ -87,6 +83,19 @@ NearestSurface::NearestSurface(std::vector<glm::vec3> positions, std::vector<std
 
 NearestSurface::~NearestSurface() = default;
 
+void NearestSurface::consider(const glm::vec3& p, std::uint32_t t, NearestPoint& best) const {
+  const glm::vec4& plane = planes_[t];
+  if (std::abs(glm::dot(glm::vec3(plane), p) - plane.w) > best.distance) return;
+  const auto& tri = triangles_[t];
+  NearestPoint c = closestOnTriangle(p, positions_[tri[0]], positions_[tri[1]], positions_[tri[2]]);
+  // Ties go to the lower triangle index, so the answer does not depend on
+  // the order candidates are visited in.
+  if (c.distance < best.distance || (c.distance == best.distance && t < best.triangle)) {
+    c.triangle = t;
+    best = c;
+  }
+}
+
 std::size_t NearestSurface::bytes() const {
   // Embree's BVH is about as large as the triangles it indexes.
   return positions_.capacity() * sizeof(glm::vec3) + 2 * triangles_.capacity() * sizeof(triangles_[0]) +
@@ -94,7 +103,7 @@ std::size_t NearestSurface::bytes() const {
 }
 
 NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
-  QueryState state{&positions_, &triangles_, &planes_, p, {}};
+  QueryState state{this, p, {}};
   RTCPointQuery q;
   q.x = p.x;
   q.y = p.y;
@@ -103,9 +112,46 @@ NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
   q.radius = radius;
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
-  rtcPointQuery(scene_->scene, &q, &context, visitTriangle, &state);
+  rtcPointQuery(scene_->scene, &q, &context, [](RTCPointQueryFunctionArguments* args) {
+    auto* s = static_cast<QueryState*>(args->userPtr);
+    s->surface->consider(s->p, args->primID, s->best);
+    if (s->best.distance < args->query->radius) {
+      args->query->radius = s->best.distance;
+      return true;
+    }
+    return false;
+  }, &state);
   if (!std::isfinite(state.best.distance) && std::isfinite(radius)) return query(p);
   return state.best;
+}
+
+std::vector<NearestSurface::Candidate> NearestSurface::collect(const glm::vec3& c, float radius) const {
+  std::vector<Candidate> out;
+  CollectState state{&positions_, &triangles_, c, radius, &out};
+  RTCPointQuery q;
+  q.x = c.x;
+  q.y = c.y;
+  q.z = c.z;
+  q.time = 0.0f;
+  q.radius = radius;
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene_->scene, &q, &context, collectTriangle, &state);
+  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+    return a.distance < b.distance || (a.distance == b.distance && a.triangle < b.triangle);
+  });
+  return out;
+}
+
+NearestPoint NearestSurface::nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, float offset) const {
+  NearestPoint best;
+  for (const Candidate& k : candidates) {
+    // |p - T| >= |c - T| - |p - c|: no later candidate can beat the best.
+    // The margin keeps float rounding from skipping an exact tie.
+    if (k.distance - offset - 1e-5f * (1.0f + k.distance) > best.distance) break;
+    consider(p, k.triangle, best);
+  }
+  return best;
 }
 
 NearestPoint NearestSurface::closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b,

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -44,6 +45,19 @@ class NearestSurface {
   // query. Thread-safe.
   NearestPoint query(const glm::vec3& p, float radius = std::numeric_limits<float>::infinity()) const;
 
+  // A triangle and its distance to some reference point (a cell centre).
+  struct Candidate {
+    float distance;
+    std::uint32_t triangle;
+  };
+  // Every triangle within `radius` of `c`, nearest first (ties by index).
+  std::vector<Candidate> collect(const glm::vec3& c, float radius) const;
+  // The nearest point to `p` among `candidates` (sorted as collect() gives
+  // them, relative to a centre `offset` away from p). The scan stops at the
+  // first candidate whose lower bound distance - offset exceeds the best
+  // found, so usually only the first few are tested.
+  NearestPoint nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, float offset) const;
+
   std::size_t triangleCount() const { return triangles_.size(); }
   std::size_t bytes() const;
 
@@ -52,6 +66,9 @@ class NearestSurface {
   static NearestPoint closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
 
  private:
+  // Tests triangle t against the best so far (plane rejection first).
+  void consider(const glm::vec3& p, std::uint32_t t, NearestPoint& best) const;
+
   struct Scene;
   std::vector<glm::vec3> positions_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/fablet/nearest_cells.h"
 #include "core/fablet/nearest_surface.h"
 #include "core/geometry/mesh_reader.h"
 
@@ -90,6 +91,34 @@ TEST_P(NearestOnMesh, ChainedRadiusGivesTheUnboundedAnswer) {
     EXPECT_FLOAT_EQ(chained.distance, surface.query(p).distance) << i;
     radius = (chained.distance + step) * 1.0001f + 1e-5f;
   }
+}
+
+TEST_P(NearestOnMesh, CellCandidatesGiveTheBruteForceDistanceOnTheVoxelLattice) {
+  const Mesh m = load(GetParam());
+  geometry::Box3 box;
+  for (const auto& p : m.positions) box.extend(glm::dvec3(p));
+  NearestSurface surface(m.positions, m.triangles);
+  // A lattice whose voxels are 1/60 of the mesh's size: the surface, the
+  // deep inside and well outside (the box grown by half its size).
+  voxel::VoxelFrame frame;
+  frame.voxelSizeMm = glm::dvec3(std::max({box.size().x, box.size().y, box.size().z}) / 60);
+  const glm::ivec3 lo(glm::floor((box.lo - 0.5 * box.size()) / frame.voxelSizeMm));
+  const glm::ivec3 hi(glm::ceil((box.hi + 0.5 * box.size()) / frame.voxelSizeMm));
+  std::mt19937 rng(11);
+  std::vector<glm::ivec3> voxels;
+  for (int i = 0; i < 400; ++i)
+    voxels.push_back({std::uniform_int_distribution<int>(lo.x, hi.x)(rng), std::uniform_int_distribution<int>(lo.y, hi.y)(rng),
+                      std::uniform_int_distribution<int>(lo.z, hi.z)(rng)});
+  // Whole runs along x too, as the volume stage queries them.
+  for (int x = lo.x; x <= hi.x; ++x) voxels.push_back({x, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2});
+  NearestCells cells(surface, frame);
+  cells.prepare(voxels);
+  for (const glm::ivec3& v : voxels) {
+    const glm::vec3 p((glm::dvec3(v) + 0.5) * frame.voxelSizeMm);
+    const float expected = bruteForce(m, p).distance;
+    ASSERT_NEAR(cells.query(v).distance, expected, 1e-4f * (1 + expected)) << GetParam() << " voxel " << v.x << "," << v.y << "," << v.z;
+  }
+  EXPECT_GT(cells.cellCount(), 50u);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealMeshes, NearestOnMesh,
