@@ -1,4 +1,4 @@
 add_executable(openfab_bench_render render_bench.cpp)
 openfab_target_defaults(openfab_bench_render)
-target_link_libraries(openfab_bench_render PRIVATE openfab_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(openfab_bench_render PRIVATE openfab_core openfab_fablet CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(openfab_bench_render PRIVATE OPENFAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,7 +1,9 @@
-// Render benchmark (issue: foundation): the armadillo scaled to a height at
-// 300 DPI, voxelized and written as a PNG stack (or discarded, to measure
-// classification alone). Writes one JSON object; run once per size, since
-// peak RSS is per process (bench/render/run.sh runs the sizes).
+// Render benchmark: the armadillo scaled to a height at 300 DPI, voxelized
+// and written as a PNG stack (or discarded, to measure classification
+// alone), in one material or through a fablet (--fablet, with --uniforms;
+// the fablet's materials are "a" and "b"). Writes one JSON object; run once
+// per size, since peak RSS is per process (bench/render/run.sh and
+// run_fablets.sh run the sizes).
 #include <sys/resource.h>
 
 #include <chrono>
@@ -15,6 +17,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/memory.h"
 #include "core/engine/render.h"
+#include "core/fablet/fablet_runtime.h"
 #include "core/geometry/mesh_reader.h"
 #include "core/output/png_stack_sink.h"
 #include "core/world/transform.h"
@@ -42,12 +45,16 @@ int main(int argc, char** argv) {
   std::string json;
   bool discard = false;
   int threads = 0;
+  std::string fablet, uniforms = "{}", dither;
   app.add_option("--height-in", heightIn, "Print height in inches");
   app.add_option("--mesh", mesh, "Mesh file");
   app.add_option("--out", out, "Slice folder (removed afterwards)");
   app.add_option("--json", json, "Write the result here (default: stdout)");
   app.add_option("--threads", threads, "Threads (0: all)");
   app.add_flag("--discard", discard, "Count voxels instead of writing PNGs (classification alone)");
+  app.add_option("--fablet", fablet, "Fablet (.ofl) for the armadillo instead of one material");
+  app.add_option("--uniforms", uniforms, "The fablet's uniform values as JSON");
+  app.add_option("--dither", dither, "Dither method (default: threshold)");
   CLI11_PARSE(app, argc, argv);
 
   using namespace openfab;
@@ -55,12 +62,14 @@ int main(int argc, char** argv) {
   w.printer.dpiX = w.printer.dpiY = 300;
   w.printer.layerThicknessMm = 25.4 / 300;
   w.printer.buildVolumeMm = {400, 400, 400};
-  w.addMaterial(1, "white", {240, 240, 240});
+  w.addMaterial(1, "a", {240, 240, 240});
+  w.addMaterial(2, "b", {40, 40, 40});
   const int shape = w.addShape("armadillo", geometry::readMeshFile(mesh), mesh);
   world::Object o;
   o.name = "armadillo";
   o.shape = shape;
-  o.materialId = 1;
+  if (fablet.empty()) o.materialId = 1;
+  else o.fablet = world::FabletBinding{fablet, nlohmann::json::parse(uniforms)};
   const nlohmann::json transform = {{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", heightIn * 25.4}, {"place_at", {200, 200}}};
   o.transform = world::parseTransform(transform, *w.shapes[shape].mesh, world::JsonFields(nlohmann::json::object(), "bench"));
   w.addObject(o);
@@ -69,6 +78,10 @@ int main(int argc, char** argv) {
   engine::RenderOptions options;
   options.threads = threads;
   options.jobName = "armadillo";
+  options.dither = dither;
+  // The fablet is compiled in memory, so compile time is part of the
+  // measured start-up (and of the time to the first slice).
+  options.stages = std::make_shared<fablet::FabletRuntime>()->stageFactory();
   MemoryLedger ledger;
   output::RenderStats stats;
   std::int64_t occupied = -1;
@@ -89,7 +102,10 @@ int main(int argc, char** argv) {
   getrusage(RUSAGE_SELF, &usage);
   const double cpuSeconds = usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec +
                             usage.ru_stime.tv_usec * 1e-6;
-  nlohmann::json result = {{"benchmark", discard ? "voxelize_classify" : "voxelize_png"},
+  const std::string name = fablet.empty() ? (discard ? "voxelize_classify" : "voxelize_png")
+                                          : "fablet_" + std::filesystem::path(fablet).stem().string() +
+                                                (discard ? "_discard" : "_png");
+  nlohmann::json result = {{"benchmark", name},
                            {"mesh", std::filesystem::path(mesh).filename().string()},
                            {"height_in", heightIn},
                            {"dpi", 300},
@@ -104,6 +120,8 @@ int main(int argc, char** argv) {
                            {"peak_engine_bytes", stats.peakEngineBytes},
                            {"peak_rss_bytes", peakResidentBytes()}};
   if (occupied >= 0) result["occupied_voxels"] = occupied;
+  if (!fablet.empty()) result["uniforms"] = nlohmann::json::parse(uniforms);
+  if (!dither.empty()) result["dither"] = dither;
   if (json.empty()) std::printf("%s\n", result.dump(2).c_str());
   else writeFileAtomically(json, result.dump(2) + "\n");
   return 0;

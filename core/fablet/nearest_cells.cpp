@@ -47,32 +47,55 @@ void NearestCells::prepare(std::span<const glm::ivec3> voxels) {
     if (i == 0 || missing[i].y != missing[i - 1].y || missing[i].z != missing[i - 1].z) rowStarts.push_back(i);
   rowStarts.push_back(missing.size());
   const float cellStep = float(frame_.voxelSizeMm.x) * float(1 << kCellBits);
-  const glm::ivec3 middle(1 << (kCellBits - 1));
   tbb::parallel_for(std::size_t(0), rowStarts.size() - 1, [&](std::size_t r) {
     float bound = std::numeric_limits<float>::infinity();
     for (std::size_t i = rowStarts[r]; i < rowStarts[r + 1]; ++i) {
       if (i > rowStarts[r]) bound += cellStep * float(missing[i].x - missing[i - 1].x);
-      // The centre of the cell's middle voxels' corner: the cell's centre.
-      const glm::vec3 c = centreMm((missing[i] << kCellBits) + middle) - 0.5f * glm::vec3(frame_.voxelSizeMm);
-      const float d = surface_.query(c, bound * 1.0001f + 1e-5f).distance;
-      bound = d;
-      Cell& cell = cells_.at(key(missing[i]));  // no rehash: every key was inserted above
-      cell.centre = c;
-      // The margin covers float rounding in the distances.
-      cell.candidates = surface_.collect(c, (d + 2 * halfDiagonal_) * 1.0001f + 1e-5f);
+      build(missing[i], bound, cells_.at(key(missing[i])));  // no rehash: every key was inserted above
     }
   });
 }
 
+void NearestCells::build(const glm::ivec3& cell, float& bound, Cell& out) const {
+  const glm::vec3 half = 0.5f * glm::vec3(frame_.voxelSizeMm);
+  // A block's centre is the corner shared by its middle voxels.
+  const glm::ivec3 first = cell << kCellBits;
+  const glm::vec3 c = centreMm(first + glm::ivec3(1 << (kCellBits - 1))) - half;
+  const float d = surface_.query(c, bound * 1.0001f + 1e-5f).distance;
+  bound = d;
+  // The margins cover float rounding in the distances.
+  const std::vector<NearestSurface::Candidate> all = surface_.collect(c, (d + 2 * halfDiagonal_) * 1.0001f + 1e-5f);
+  const float octantRadius = 0.5f * halfDiagonal_;
+  for (int o = 0; o < 8; ++o) {
+    const glm::ivec3 corner = first + glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1) * (1 << (kCellBits - 1));
+    Octant& oct = out.octants[o];
+    oct.centre = centreMm(corner + glm::ivec3(1 << (kCellBits - 2))) - half;
+    const float dOct = surface_.nearestAmong(oct.centre, all, glm::length(oct.centre - c)).distance;
+    const float limit = (dOct + 2 * octantRadius) * 1.0001f + 1e-5f;
+    const float shift = glm::length(oct.centre - c);
+    for (const NearestSurface::Candidate& k : all) {
+      if (k.distance - shift > limit) break;  // sorted: no later one is near enough
+      const float dk = surface_.distanceTo(oct.centre, k.triangle);
+      if (dk <= limit) oct.candidates.push_back({dk, k.triangle});
+    }
+    std::sort(oct.candidates.begin(), oct.candidates.end(), [](const auto& a, const auto& b) {
+      return a.distance < b.distance || (a.distance == b.distance && a.triangle < b.triangle);
+    });
+  }
+}
+
 NearestPoint NearestCells::query(const glm::ivec3& v) const {
   const Cell& cell = cells_.at(key({v.x >> kCellBits, v.y >> kCellBits, v.z >> kCellBits}));
+  constexpr int b = kCellBits - 1;
+  const Octant& oct = cell.octants[((v.x >> b) & 1) | ((v.y >> b) & 1) << 1 | ((v.z >> b) & 1) << 2];
   const glm::vec3 p = centreMm(v);
-  return surface_.nearestAmong(p, cell.candidates, glm::length(p - cell.centre));
+  return surface_.nearestAmong(p, oct.candidates, glm::length(p - oct.centre));
 }
 
 std::size_t NearestCells::bytes() const {
   std::size_t total = cells_.size() * (sizeof(Cell) + 16);
-  for (const auto& [k, cell] : cells_) total += cell.candidates.capacity() * sizeof(NearestSurface::Candidate);
+  for (const auto& [k, cell] : cells_)
+    for (const Octant& o : cell.octants) total += o.candidates.capacity() * sizeof(NearestSurface::Candidate);
   return total;
 }
 

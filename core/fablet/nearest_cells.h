@@ -13,6 +13,13 @@
 // brute force, at any distance from the surface, but a few triangle tests
 // per voxel instead of a BVH traversal.
 //
+// Deep inside a part the shell [d(c), d(c) + 2r] can cut a large patch of
+// surface, and the scan grows with it. So each cell's list is refined once
+// for its eight octants (4 x 4 x 4 voxels): the same bound with the
+// octant's centre and half the radius, filtering the cell's list (which
+// holds every octant's candidates). Halving r halves both the shell and the
+// scan's slack |c - p|.
+//
 // Cells are made when the volume stage first needs them and dropped once
 // the stream has passed their layers (slabs come bottom up), so the cache
 // holds about two layers of cells over the object's footprint, whatever
@@ -47,10 +54,14 @@ class NearestCells {
   std::size_t bytes() const;
 
  private:
-  struct Cell {
+  struct Octant {
     glm::vec3 centre;
     std::vector<NearestSurface::Candidate> candidates;
   };
+  struct Cell {
+    Octant octants[8];
+  };
+  void build(const glm::ivec3& cell, float& bound, Cell& out) const;
   static std::uint64_t key(const glm::ivec3& cell);
   glm::vec3 centreMm(const glm::ivec3& voxel) const;
 

@@ -143,6 +143,11 @@ std::vector<NearestSurface::Candidate> NearestSurface::collect(const glm::vec3& 
   return out;
 }
 
+float NearestSurface::distanceTo(const glm::vec3& p, std::uint32_t t) const {
+  const auto& tri = triangles_[t];
+  return closestOnTriangle(p, positions_[tri[0]], positions_[tri[1]], positions_[tri[2]]).distance;
+}
+
 NearestPoint NearestSurface::nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, float offset) const {
   NearestPoint best;
   for (const Candidate& k : candidates) {

@@ -58,6 +58,9 @@ class NearestSurface {
   // found, so usually only the first few are tested.
   NearestPoint nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, float offset) const;
 
+  // Distance from p to triangle t.
+  float distanceTo(const glm::vec3& p, std::uint32_t t) const;
+
   std::size_t triangleCount() const { return triangles_.size(); }
   std::size_t bytes() const;
 

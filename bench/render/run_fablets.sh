@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Fablet render benchmarks on the armadillo at 300 DPI, one process per run:
+#  - DistanceShell (1 mm skin graded into a core over 2 mm by distance()) at
+#    3 and 6 inches, end to end with PNG output (issue: geometry stages);
+#  - Marble (3-octave Perlin turbulence), volume phase without output
+#    (issue: OpenFL).
+# Merges the results into bench/results/fablet.json.
+#   bench/render/run_fablets.sh [BUILD_DIR] [SIZES...]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${1:-$root/build}"
+shift || true
+sizes=("${@:-3 6}")
+bin="$build/bench/render/openfab_bench_render"
+fablets="$root/samples/fablets"
+shell='{"skin": "a", "core": "b", "shell": 1.0, "grading": 2.0}'
+marble='{"light": "a", "dark": "b", "scale": 0.35, "distortion": 5.0}'
+tmp="$(mktemp -d)"
+for size in ${sizes[@]}; do
+  "$bin" --height-in "$size" --fablet "$fablets/DistanceShell.ofl" --uniforms "$shell" --dither floyd-steinberg \
+    --json "$tmp/shell_png_$size.json"
+  "$bin" --height-in "$size" --fablet "$fablets/DistanceShell.ofl" --uniforms "$shell" --discard \
+    --json "$tmp/shell_discard_$size.json"
+done
+"$bin" --height-in 3 --fablet "$fablets/Marble.ofl" --uniforms "$marble" --discard --json "$tmp/marble_discard_3.json"
+mkdir -p "$root/bench/results"
+python3 - "$tmp" "$root/bench/results/fablet.json" <<'PY'
+import json, os, sys
+runs = [json.load(open(os.path.join(sys.argv[1], f))) for f in sorted(os.listdir(sys.argv[1]))]
+json.dump({"runs": runs}, open(sys.argv[2], "w"), indent=2)
+print(json.dumps(runs, indent=1))
+PY
