@@ -3,6 +3,9 @@
 add_library(openfab_dither STATIC
   ditherer.cpp
   material_channels.cpp
+  error_cells.cpp
+  layer_diffuser.cpp
+  layer_wavefront.cpp
   error_diffusion_ditherer.cpp
   blue_noise_mask.cpp
   blue_noise_ditherer.cpp

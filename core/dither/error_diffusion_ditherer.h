@@ -10,7 +10,8 @@
 //    the next layer (weights 4 centre, 2 edge, 1 corner, /16), which breaks
 //    up the per-layer streaks the thesis mentions. Only ONE layer-sized
 //    error plane is kept between layers and slabs, whatever the print's
-//    height, so memory is nx*ny*channels*4 bytes plus four rows.
+//    height. A slab's layers run as a wavefront, two layers in flight
+//    (layer_wavefront.h).
 //
 // Each voxel takes, among the materials of its own mixture, the one with
 // the largest corrected quantity (quantity + carried error); the error of
@@ -28,14 +29,20 @@
 // "debt" that the next voxel in scan order holding the material absorbs.
 // This keeps every material's total exact up to the last voxel's error and
 // keeps the error of objects with different materials apart. The debt is
-// per layer in Layer mode and carried through the print in Volume mode.
+// per layer in Layer mode. In Volume mode what a layer leaves of it passes
+// to the layer two above (kLayersInFlight), not the next one, so that two
+// consecutive layers can run at once; the debt thus runs through the print
+// in two interleaved chains.
 //
 // Serpentine direction alternates per row and per global layer, so the
 // result is the same however the print is cut into slabs and however many
 // threads run.
+#include <array>
 #include <vector>
 
 #include "core/dither/ditherer.h"
+#include "core/dither/error_cells.h"
+#include "core/dither/layer_wavefront.h"
 #include "core/dither/material_channels.h"
 
 namespace openfab::dither {
@@ -52,17 +59,21 @@ class ErrorDiffusionDitherer final : public Ditherer {
                   std::span<std::uint8_t> slots) override;
   std::size_t bytesFor(const SlabShape& shape) const override;
   // Bytes of carried state held now (the inter-layer plane in Volume mode).
-  std::size_t heldBytes() const { return plane_.capacity() * sizeof(float); }
+  std::size_t heldBytes() const { return plane_.heldBytes(); }
 
  private:
   void preparePlane(const SlabShape& shape);
+  void ditherLayers(const engine::MixtureGrid& mixtures, const SlabShape& shape, std::span<std::uint8_t> slots);
+  void ditherVolume(const engine::MixtureGrid& mixtures, const SlabShape& shape, std::span<std::uint8_t> slots);
 
   DiffusionMode mode_;
   int expectedMaterials_;
   MaterialChannels channels_;
-  // Volume mode: error sent to the next layer, (y*nx + x)*planeChannels_ + c.
-  std::vector<float> plane_;
-  std::vector<float> debt_;  // Volume mode: see the void rule
+  // Volume mode: error sent to the next layer, one cell per (x, y).
+  ErrorCells plane_;
+  // Volume mode: the debt (see the void rule) of global layer g is
+  // debts_[g % kLayersInFlight], as layer g - kLayersInFlight left it.
+  std::array<std::vector<float>, kLayersInFlight> debts_;
   int planeNx_ = 0, planeNy_ = 0, planeChannels_ = 0;
   int nextLayer_ = -1;  // global layer the plane's errors are meant for
 };

@@ -78,9 +78,7 @@ void NearestCells::build(const glm::ivec3& cell, float& bound, Cell& out) const 
       const float dk = surface_.distanceTo(oct.centre, k.triangle);
       if (dk <= limit) oct.candidates.push_back({dk, k.triangle});
     }
-    std::sort(oct.candidates.begin(), oct.candidates.end(), [](const auto& a, const auto& b) {
-      return a.distance < b.distance || (a.distance == b.distance && a.triangle < b.triangle);
-    });
+    std::sort(oct.candidates.begin(), oct.candidates.end());
   }
 }
 

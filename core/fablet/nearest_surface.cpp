@@ -45,6 +45,20 @@ bool collectTriangle(RTCPointQueryFunctionArguments* args) {
   return false;
 }
 
+// One Embree point query around p; `visit` sees every triangle whose
+// bounds meet the sphere.
+void pointQuery(RTCScene scene, const glm::vec3& p, float radius, RTCPointQueryFunction visit, void* state) {
+  RTCPointQuery q;
+  q.x = p.x;
+  q.y = p.y;
+  q.z = p.z;
+  q.time = 0.0f;
+  q.radius = radius;
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(scene, &q, &context, visit, state);
+}
+
 }  // namespace
 
 struct NearestSurface::Scene {
@@ -104,15 +118,7 @@ std::size_t NearestSurface::bytes() const {
 
 NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
   QueryState state{this, p, {}};
-  RTCPointQuery q;
-  q.x = p.x;
-  q.y = p.y;
-  q.z = p.z;
-  q.time = 0.0f;
-  q.radius = radius;
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(scene_->scene, &q, &context, [](RTCPointQueryFunctionArguments* args) {
+  pointQuery(scene_->scene, p, radius, [](RTCPointQueryFunctionArguments* args) {
     auto* s = static_cast<QueryState*>(args->userPtr);
     s->surface->consider(s->p, args->primID, s->best);
     if (s->best.distance < args->query->radius) {
@@ -128,18 +134,8 @@ NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
 std::vector<NearestSurface::Candidate> NearestSurface::collect(const glm::vec3& c, float radius) const {
   std::vector<Candidate> out;
   CollectState state{&positions_, &triangles_, c, radius, &out};
-  RTCPointQuery q;
-  q.x = c.x;
-  q.y = c.y;
-  q.z = c.z;
-  q.time = 0.0f;
-  q.radius = radius;
-  RTCPointQueryContext context;
-  rtcInitPointQueryContext(&context);
-  rtcPointQuery(scene_->scene, &q, &context, collectTriangle, &state);
-  std::sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
-    return a.distance < b.distance || (a.distance == b.distance && a.triangle < b.triangle);
-  });
+  pointQuery(scene_->scene, c, radius, collectTriangle, &state);
+  std::sort(out.begin(), out.end());
   return out;
 }
 

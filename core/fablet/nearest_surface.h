@@ -49,6 +49,10 @@ class NearestSurface {
   struct Candidate {
     float distance;
     std::uint32_t triangle;
+    // Nearest first; ties by index, so lists never depend on BVH order.
+    bool operator<(const Candidate& o) const {
+      return distance < o.distance || (distance == o.distance && triangle < o.triangle);
+    }
   };
   // Every triangle within `radius` of `c`, nearest first (ties by index).
   std::vector<Candidate> collect(const glm::vec3& c, float radius) const;

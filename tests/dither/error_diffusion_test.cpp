@@ -45,6 +45,58 @@ TEST_P(Diffusion, SameOutputForAnyThreadCountAndSlabHeight) {
   EXPECT_EQ(run(1, 24), reference);
 }
 
+TEST_P(Diffusion, PlateOfManyMaterialsKeepsEveryTotal) {
+  // Eight materials in six boxes, one or two per voxel: each voxel only
+  // works on the channels that reached it, and no total may suffer.
+  const testing::TestPrint plate = testing::partsPlate(60, 40, 48);
+  ErrorDiffusionDitherer d(GetParam());
+  const auto slots = testing::ditherPrint(d, plate, 5);
+  const testing::Totals t = testing::totals(plate, slots);
+  ASSERT_EQ(t.target.size(), 8u);
+  for (const auto& [slot, target] : t.target) EXPECT_NEAR(t.achieved.at(slot), target, 0.005 * target) << "slot " << slot;
+  for (int z = 0; z < plate.nz; ++z)
+    for (int y = 0; y < plate.ny; ++y)
+      for (int x = 0; x < plate.nx; ++x) {
+        const Mixture m = plate.mixture(x, y, z);
+        const auto s = slots[(std::size_t(z) * plate.ny + y) * plate.nx + x];
+        if (m.slots.size() == 1) {
+          ASSERT_EQ(s, m.slots[0]);  // single-material boxes stay exact
+        }
+      }
+}
+
+TEST_P(Diffusion, PlateIsTheSameForAnyThreadCountAndSlabHeight) {
+  // Tall enough for many wavefront bands per layer and several layer pairs.
+  const testing::TestPrint plate = testing::partsPlate(45, 70, 21);
+  auto run = [&](int threads, int slab) {
+    ErrorDiffusionDitherer d(GetParam());
+    return tbb::task_arena(threads).execute([&] { return testing::ditherPrint(d, plate, slab); });
+  };
+  const auto reference = run(1, 21);
+  EXPECT_EQ(run(2, 21), reference);
+  EXPECT_EQ(run(2, 1), reference);
+  EXPECT_EQ(run(2, 4), reference);
+  EXPECT_EQ(run(1, 3), reference);
+}
+
+TEST_P(Diffusion, AMaterialAppearingInALaterSlabKeepsTheCarriedError) {
+  // Slot 7 first appears in layer 9: slab by slab the error cells widen
+  // mid-print, and the result must match dithering all layers at once.
+  testing::TestPrint p{24, 20, 16, 3, nullptr};
+  p.mixture = [](int x, int, int z) {
+    if (z < 9) return Mixture{{2, 5}, {0.3f, 0.7f}};
+    return Mixture{{2, 5, 7}, {0.3f, 0.5f, 0.2f + 0.01f * float(x)}};
+  };
+  auto run = [&](int slab) {
+    ErrorDiffusionDitherer d(GetParam());
+    return testing::ditherPrint(d, p, slab);
+  };
+  const auto whole = run(16);
+  EXPECT_EQ(run(4), whole);
+  EXPECT_EQ(run(1), whole);
+  EXPECT_GT(testing::totals(p, whole).achieved.at(7), 0);
+}
+
 TEST_P(Diffusion, UniformMixtureIsSpreadEvenly) {
   // 25% of material 2 must be met in every 8x8 window, not gathered into
   // clumps or stripes.
@@ -70,13 +122,16 @@ TEST(VolumeDiffusion, HoldsOneLayerOfErrorsHoweverTallThePrint) {
   p.mixture = [](int x, int, int z) { return Mixture{{1, 2}, {float(x) / 29, 1 - float(x) / 29}}; };
   ErrorDiffusionDitherer d(DiffusionMode::Volume);
   const SlabShape slab{30, 20, 8, 0};
-  EXPECT_EQ(d.bytesFor(slab), (20 + 4) * 30 * 2 * sizeof(float));
+  // The plane, and four rows for each of the two layers in flight; a cell
+  // is a float per channel and a mask of the channels it holds.
+  const std::size_t cell = 2 * sizeof(float) + sizeof(ChannelMask);
+  EXPECT_EQ(d.bytesFor(slab), (20 + 2 * 4) * 30 * cell);
   for (int z0 = 0; z0 < p.nz; z0 += 8) {
     const engine::MixtureGrid grid = testing::slabGrid(p, z0, 8);
     std::vector<std::uint8_t> slots(grid.voxelCount());
     d.ditherSlab(grid, {30, 20, 8, z0}, slots);
     // The plane is nx*ny*channels floats, whatever the layer count so far.
-    EXPECT_EQ(d.heldBytes(), 30 * 20 * 2 * sizeof(float));
+    EXPECT_EQ(d.heldBytes(), 30 * 20 * cell);
     EXPECT_LE(d.heldBytes(), d.bytesFor(slab));
   }
 }

@@ -58,4 +58,20 @@ TestPrint gradedBall(int n) {
   return p;
 }
 
+TestPrint partsPlate(int nx, int ny, int nz) {
+  TestPrint p{nx, ny, nz, 16, nullptr};
+  p.mixture = [nx, ny](int x, int y, int) {
+    const int px = x * 3 / nx, py = y * 2 / ny;
+    const int x0 = px * nx / 3, x1 = (px + 1) * nx / 3, y0 = py * ny / 2, y1 = (py + 1) * ny / 2;
+    if (x < x0 + 2 || x >= x1 - 2 || y < y0 + 2 || y >= y1 - 2) return Mixture{};
+    // The last box shares one material with each of the first two.
+    static const std::vector<engine::MaterialSlot> kParts[] = {{3, 4}, {5, 6}, {7}, {8, 9}, {10}, {4, 5}};
+    const auto& slots = kParts[py * 3 + px];
+    if (slots.size() == 1) return Mixture{slots, {1.f}};
+    const float t = 0.1f + 0.8f * float(x - x0) / float(x1 - x0);
+    return Mixture{slots, {1 - t, t}};
+  };
+  return p;
+}
+
 }  // namespace openfab::dither::testing

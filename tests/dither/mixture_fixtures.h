@@ -35,4 +35,10 @@ Totals totals(const TestPrint& print, const std::vector<std::uint8_t>& slots);
 // top, with slot 3 mixed in by x: three materials, void around it.
 TestPrint gradedBall(int n);
 
+// A build plate of 3 x 2 boxes with void between them: four graded pairs
+// and two single-material boxes, eight materials in all (slots 3..10, the
+// last pair sharing a material with each of the first two), capacity 16
+// like a stage with many materials.
+TestPrint partsPlate(int nx, int ny, int nz);
+
 }  // namespace openfab::dither::testing
