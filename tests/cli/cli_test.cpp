@@ -97,6 +97,55 @@ TEST(Cli, InterruptedRenderLeavesNoManifestAndResumes) {
   EXPECT_EQ(compared, 600);
 }
 
+// A Marble fablet world whose fablet file lives next to it, so the test can
+// edit it.
+std::string marbleWorld(const fs::path& dir, int dpi, double layerMm) {
+  fs::copy_file(kSamples + "/fablets/Marble.ofl", dir / "Marble.ofl", fs::copy_options::overwrite_existing);
+  return R"({"printer": {"resolution_dpi": [)" + std::to_string(dpi) + ", " + std::to_string(dpi) +
+         R"(], "layer_thickness_mm": )" + std::to_string(layerMm) + R"(, "build_volume_mm": [100, 100, 60],
+             "materials": [{"id": 1, "name": "ivory", "color": "#efe9dc"}, {"id": 2, "name": "slate", "color": "#3a4150"}]},
+           "shapes": [{"name": "m", "file": ")" + kSamples + R"(/meshes/bunny-closed-6k.obj"}],
+           "objects": [{"name": "m", "shape": "m", "transform": {"fit_height_mm": 30, "place_at": [50, 50]},
+                        "fablet": {"file": "Marble.ofl",
+                                   "uniforms": {"light": "ivory", "dark": "slate", "scale": 0.5, "distortion": 4}}}],
+           "render": {"dither": "floyd-steinberg"}})";
+}
+
+TEST(Cli, FabletWorldRendersBothMaterials) {
+  const fs::path dir = freshDir("fablet");
+  writeText(dir / "w.fab", marbleWorld(dir, 150, 0.2));
+  auto r = runCli("render -q " + (dir / "w.fab").string() + " -o " + (dir / "out").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto m = nlohmann::json::parse(readText(dir / "out" / "manifest.json"));
+  const double light = m["materials"][0]["voxels"].get<double>(), dark = m["materials"][1]["voxels"].get<double>();
+  EXPECT_GT(light, 0.2 * (light + dark));
+  EXPECT_GT(dark, 0.2 * (light + dark));
+}
+
+TEST(Cli, EditingTheFabletRestartsAResumedRender) {
+  const fs::path dir = freshDir("fablet_resume");
+  writeText(dir / "w.fab", marbleWorld(dir, 300, 0.1));
+  const std::string fab = (dir / "w.fab").string();
+  const fs::path out = dir / "out";
+  runCli("render -q " + fab + " -o " + out.string() + " 2>&1 & pid=$!; j=" + (out / ".openfab-journal.jsonl").string() +
+         "; for i in $(seq 600); do [ \"$(cat $j 2>/dev/null | wc -l)\" -ge 3 ] && break; sleep 0.05; done;"
+         " kill -INT $pid; wait $pid");
+  if (fs::exists(out / "manifest.json")) GTEST_SKIP() << "render finished before the interrupt";
+  ASSERT_TRUE(fs::exists(out / ".openfab-journal.jsonl"));
+  fs::copy(out, dir / "unchanged");
+  // With nothing changed the render resumes...
+  auto same = runCli("render " + fab + " -o " + (dir / "unchanged").string() + " --resume");
+  ASSERT_EQ(same.exitCode, 0) << same.output;
+  EXPECT_NE(same.output.find("resumed after slice"), std::string::npos) << same.output;
+  // ...but with the same world file and an edited fablet its slices are stale.
+  std::string fablet = readText(dir / "Marble.ofl");
+  fablet.replace(fablet.find("0.5 + 0.5 * sin"), 15, "0.4 + 0.6 * sin");
+  writeText(dir / "Marble.ofl", fablet);
+  auto edited = runCli("render " + fab + " -o " + out.string() + " --resume");
+  ASSERT_EQ(edited.exitCode, 0) << edited.output;
+  EXPECT_EQ(edited.output.find("resumed after slice"), std::string::npos) << edited.output;
+}
+
 TEST(Cli, GradedSampleDithersBothMaterialsAcrossSlabs) {
   const fs::path dir = freshDir("graded");
   // A small budget forces several slabs of different heights.
