@@ -18,6 +18,7 @@ add_library(openfab_ui STATIC
   editor/problems_list.cpp
   editor/fablet_compiler.cpp
   editor/fablet_editor.cpp
+  preview/fablet_runtime.cpp
   preview/mixture_recorder.cpp
   preview/slice_capture_sink.cpp
   preview/render_slice.cpp
@@ -38,7 +39,7 @@ openfab_target_defaults(openfab_ui)
 # swallow; Studio code uses Q_SIGNALS / Q_SLOTS / Q_EMIT instead.
 target_compile_definitions(openfab_ui PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(openfab_ui PUBLIC
-  openfab_core openfab_openfl openfab_gpu
+  openfab_core openfab_openfl openfab_gpu openfab_fablet
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent
   ${VTK_LIBRARIES})
 # VTK's object factories (OpenGL2 overrides, FreeType text) register through

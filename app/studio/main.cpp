@@ -5,6 +5,7 @@
 
 #include "ui/vtk/vtk_view_widget.h"
 #include "ui/window/main_window.h"
+#include "ui/window/system_status.h"
 
 int main(int argc, char** argv) {
   // VTK needs its OpenGL format before any context exists.
@@ -23,7 +24,9 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("world", "The fab world (.fab) to open.", "[WORLD.fab]");
   parser.process(app);
 
-  openfab::ui::MainWindow window;
+  // Fablets run on the device the "compute/device" setting selects (the
+  // best one when unset); the fablet runtime opens it on first use.
+  openfab::ui::MainWindow window(openfab::ui::computeDeviceSelector());
   window.resize(1500, 900);
   window.show();
   const QStringList args = parser.positionalArguments();

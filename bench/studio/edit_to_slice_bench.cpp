@@ -39,7 +39,7 @@ std::string readText(const std::string& path) {
   return ss.str();
 }
 
-// The bunny fitted to 6 inches on a 300 DPI printer.
+// The bunny fitted to 6 inches on a 300 DPI printer, in Marble.
 world::FabWorld sixInchWorld() {
   const std::string text = R"({
     "openfab": 1,
@@ -48,8 +48,10 @@ world::FabWorld sixInchWorld() {
                 "materials": [{"id": 1, "name": "light", "color": "#f2f2ee"},
                               {"id": 2, "name": "dark", "color": "#30343c"}]},
     "shapes": [{"name": "bunny", "file": "meshes/bunny-closed-6k.obj"}],
-    "objects": [{"name": "bunny", "shape": "bunny", "material": 1,
-                 "transform": {"fit_height_mm": 152.4, "place_at": [100, 100]}}]})";
+    "objects": [{"name": "bunny", "shape": "bunny",
+                 "transform": {"fit_height_mm": 152.4, "place_at": [100, 100]},
+                 "fablet": {"file": "fablets/Marble.ofl",
+                            "uniforms": {"light": "light", "dark": "dark", "scale": 0.35, "distortion": 5.0}}}]})";
   return world::parseFabWorld(text, std::string(OPENFAB_SOURCE_DIR) + "/samples/bench.fab");
 }
 
@@ -70,7 +72,9 @@ int main(int argc, char** argv) {
   ui::OpenflCompiler compiler;
   ui::SlicePreview preview;
   preview.showLayer(layer);
-  const engine::StageFactory stages = ui::constantMaterialRuntime()({});
+  // The Studio's own runtime: each edit's build overrides the fablet file,
+  // so every iteration binds and runs a newly compiled kernel.
+  const ui::FabletRuntime runtime = ui::openflFabletRuntime("");
   std::vector<double> compileMs, sliceMs, totalMs;
   int width = 0, height = 0;
   for (int i = 0; i <= kIterations; ++i) {
@@ -100,7 +104,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "render failed: %s\n", m.toStdString().c_str());
       wait.exit(1);
     });
-    preview.setWorld(std::make_shared<const world::FabWorld>(world), stages);
+    preview.setWorld(std::make_shared<const world::FabWorld>(world),
+                     runtime({{world.objects[0].fablet->path, outcome.build}}));
     if (wait.exec() != 0) return 1;
     QObject::disconnect(connection);
     const double total = clock.nsecsElapsed() / 1e6;
@@ -122,7 +127,7 @@ int main(int argc, char** argv) {
       {"iterations", kIterations},
       {"hardware_threads", std::thread::hardware_concurrency()},
       {"fablet", "samples/fablets/Marble.ofl compiled to SPIR-V by OpenflCompiler"},
-      {"volume_stage", "constant material: the OpenFL fablet runtime is not wired into the engine yet"},
+      {"volume_stage", "the Marble fablet through the Studio's fablet runtime (core/fablet) on the default device"},
       {"compile_ms", summary(compileMs)},
       {"slice_ms", summary(sliceMs)},
       {"edit_to_slice_ms", total},

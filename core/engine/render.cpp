@@ -60,7 +60,7 @@ class Renderer {
     const voxel::VoxelFrame frame = frameOf(world_.printer);
     objects_ = placeObjects(world_, frame, options_.stages);
     if (objects_.size() > 0xfffe) throw InputError(label(), "more than 65534 object parts");
-    for (const auto& o : objects_) ledger_.add(o.bytes());
+    for (const auto& o : objects_) ledger_.add(o.bytes() + o.stage->bytes());
     extent_ = printExtent(objects_);
     if (extent_.voxels.empty()) throw InputError(label(), "the print is empty: no object covers a voxel centre");
 

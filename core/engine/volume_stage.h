@@ -23,6 +23,9 @@ class VolumeStage {
   // Writes the mixture of every voxel in batch.spans into `out`. Called
   // from the engine thread; a stage parallelises internally.
   virtual void evaluate(const VolumeBatch& batch, MixtureGrid& out) = 0;
+  // Memory the stage holds for the whole render (kernel buffers, nearest-
+  // surface structures), for the engine's memory ledger.
+  virtual std::size_t bytes() const { return 0; }
 };
 
 // Every voxel gets one material.

@@ -1,5 +1,7 @@
 #include "core/fablet/fablet_runtime.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -82,6 +84,16 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
   }
   textures.writeDescriptors(uniforms);
 
+  // Buffers hold at most voxelsPerDispatch voxels, and no more than the
+  // object's bounding box, so many small objects (instances) stay small.
+  geometry::Box3 box;
+  for (const auto& p : world.placedPositions(object)) box.extend(p);
+  const voxel::VoxelFrame frame = engine::frameOf(world.printer);
+  double boxVoxels = 1;
+  for (int a = 0; a < 3; ++a) boxVoxels *= std::ceil(box.size()[a] / frame.voxelSizeMm[a]) + 1;
+  const std::size_t capacity =
+      static_cast<std::size_t>(std::clamp<double>(boxVoxels, 1024, double(options_.voxelsPerDispatch)));
+
   const auto gpu = device();
   const bool usesDistance = r.at("uses_distance").get<bool>();
   const bool usesNearest = r.at("uses_nearest").get<bool>();
@@ -95,12 +107,14 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
     if (usesNearest) {
       std::unique_ptr<Kernel> surfaceKernel;
       if (fablet->surface)
-        surfaceKernel = std::make_unique<Kernel>(gpu, *fablet, "surface", options_.voxelsPerDispatch, uniforms, textures.texels);
+        surfaceKernel = std::make_unique<Kernel>(gpu, *fablet, "surface",
+                                                 std::min(options_.voxelsPerDispatch, 4 * mesh.triangles.size()),
+                                                 uniforms, textures.texels);
       attributes = std::make_shared<const NearestAttributes>(*fablet, mesh, placed, surfaceKernel.get(), where);
     }
     surface = std::make_shared<const NearestSurface>(std::move(placed), mesh.triangles);
   }
-  auto volume = std::make_unique<Kernel>(gpu, *fablet, "volume", options_.voxelsPerDispatch, uniforms, textures.texels);
+  auto volume = std::make_unique<Kernel>(gpu, *fablet, "volume", capacity, uniforms, textures.texels);
   return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(),
                                              usesDistance, std::move(surface), std::move(attributes),
                                              engine::frameOf(world.printer));

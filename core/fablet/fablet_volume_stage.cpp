@@ -17,6 +17,10 @@ FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixture
   if (surface_) cells_ = std::make_unique<NearestCells>(*surface_, frame_);
 }
 
+std::size_t FabletVolumeStage::bytes() const {
+  return kernel_->bytes() + (surface_ ? surface_->bytes() : 0);
+}
+
 void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) {
   // Cut the spans into chunks of at most the kernel's capacity.
   const std::size_t capacity = kernel_->capacity();

@@ -35,6 +35,9 @@ class FabletVolumeStage final : public engine::VolumeStage {
 
   int maxMaterials() const override { return capacity_; }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override;
+  // Kernel buffers and the nearest-surface BVH; the cell cache adds about
+  // two cell layers over the object's footprint while streaming.
+  std::size_t bytes() const override;
 
  private:
   struct Piece {

@@ -16,7 +16,10 @@ namespace openfab::openfl::abi {
 inline constexpr std::uint32_t kVersion = 1;
 inline constexpr std::uint32_t kMaxMixtureEntries = 16;
 inline constexpr std::uint32_t kLoopLimitConstantId = 1;  // 0 is the workgroup size
-inline constexpr std::uint32_t kDefaultLoopLimit = 1u << 20;
+// Below 65535 on purpose: llvmpipe (lavapipe) silently ends any one loop
+// after 65535 iterations, so a larger budget would never be reached there
+// and a runaway loop would end unreported, with a wrong result.
+inline constexpr std::uint32_t kDefaultLoopLimit = 1u << 15;
 
 // Status flags, OR-ed into the status buffer's first word; the second
 // word receives the smallest failing element (initialise it to ~0u).

@@ -152,14 +152,18 @@ TEST(FabletStage, RunawayLoopInARenderIsReportedNamingTheFablet) {
   world::FabWorld w = marbleWorld({{"m", "a"}});
   w.objects[0].fablet->path = path;
   engine::RenderOptions options;
-  options.stages = runtime(5000)->stageFactory();
+  // The default budget: it must be reached on lavapipe too, whose loops
+  // end silently after 65535 iterations.
+  options.stages = runtime()->stageFactory();
   testing::MemorySink sink;
   try {
     engine::render(w, options, sink);
     FAIL() << "a runaway loop must be reported";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("fablet Spin, @Volume"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("more than 5000 iterations"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("more than " + std::to_string(openfl::abi::kDefaultLoopLimit) + " iterations"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,20 +1,24 @@
 // OpenFab Studio end to end, under Xvfb: open a world, edit it from the
-// World panel and the fablet editor, watch the slice view's pixels, and
-// export from the UI. Screenshots of the window go to test-artifacts/.
+// World panel and the fablet editor, watch the slice view's pixels (fablets
+// run in the OpenFL fablet runtime, on lavapipe without a GPU), and export
+// from the UI. Screenshots of the window go to test-artifacts/.
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFileInfo>
+#include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
 
-#include "core/engine/volume_stage.h"
 #include "tests/ui/gui_test_support.h"
 #include "ui/editor/code_editor.h"
 #include "ui/editor/fablet_editor.h"
@@ -35,25 +39,9 @@ namespace {
 
 const QString kData = QString(OPENFAB_SOURCE_DIR) + "/tests/ui/data/";
 constexpr int kSliceTimeoutMs = 60000;
-
-// Stands in for the fablet runtime: a fablet object is printed in the
-// material its `light` uniform names. It records the builds it was given,
-// so a test can tell which fablet text the preview used.
-struct RecordingRuntime {
-  std::shared_ptr<std::vector<std::string>> sources = std::make_shared<std::vector<std::string>>();
-
-  ui::FabletRuntime runtime() const {
-    return [sources = sources](const ui::FabletBuilds& builds) {
-      for (const auto& [path, build] : builds) sources->push_back(build->source);
-      return engine::StageFactory([](const world::FabWorld& w, const world::Object& o,
-                                     std::optional<int> materialId) -> std::unique_ptr<engine::VolumeStage> {
-        if (!o.fablet) return engine::makeConstantStage(w, o, materialId);
-        const int light = o.fablet->uniforms.at("light").get<int>();
-        return std::make_unique<engine::ConstantMaterialStage>(engine::MaterialSlot(w.printer.slotOf(light)));
-      });
-    };
-  }
-};
+// No compute/device setting: the best device, as the Studio picks it
+// (lavapipe on a machine without a GPU).
+const std::string kBestDevice;
 
 // Waits until the window shows `layer` as of the current world state.
 bool waitForSlice(MainWindow& window, int layer) {
@@ -79,8 +67,31 @@ bool showWithWorld(MainWindow& window, const QString& world) {
   return QTest::qWaitForWindowExposed(&window) && window.openWorld(world);
 }
 
+// Opens the marble cube and waits for its fablet's build and the first
+// slice rendered with it (the build's arrival starts a new generation).
+bool openMarbleCube(MainWindow& window) {
+  return showWithWorld(window, kData + "marble-cube.fab") &&
+         QTest::qWaitFor([&] { return window.fabletEditor()->lastGoodBuild() != nullptr; }, kSliceTimeoutMs) &&
+         waitForSlice(window, 0);
+}
+
 int countSlot(const ui::SliceResult& slice, int slot) {
   return int(std::count(slice.slots.begin(), slice.slots.end(), std::uint8_t(slot)));
+}
+
+QString statusText(MainWindow& window) {
+  QStringList texts;
+  for (const QLabel* label : window.statusBar()->findChildren<QLabel*>()) texts << label->text();
+  return texts.join(" | ");
+}
+
+// Gives a name-valued uniform in the World panel a new value, as typing it
+// and pressing Enter does.
+void setNameUniform(MainWindow& window, const QString& uniform, const QString& value) {
+  auto* edit = qobject_cast<QLineEdit*>(window.worldPanel()->editor("uniform:" + uniform));
+  QVERIFY(edit);
+  edit->setText(value);
+  Q_EMIT edit->editingFinished();
 }
 
 }  // namespace
@@ -98,7 +109,7 @@ class MainWindowTest : public QObject {
   // a lower priority than the bunny hands its voxels to the bunny, which the
   // slice view must show at once.
   void priorityEditChangesSlicePixels() {
-    MainWindow window;
+    MainWindow window(kBestDevice);
     QVERIFY(showWithWorld(window, QString(OPENFAB_SOURCE_DIR) + "/samples/default.fab"));
     const int coreLayer = int(18.0 / window.document().world().printer.layerThicknessMm);
     QVERIFY(waitForSlice(window, 0));
@@ -130,15 +141,46 @@ class MainWindowTest : public QObject {
     saveScreenshot(window, "studio_default_sample_support_map");
   }
 
-  // A uniform edit in the World panel reaches the fablet stage and the
-  // slice; the hover readout names the voxel's material and mixture.
-  void uniformEditChangesSlicePixels() {
-    RecordingRuntime runtime;
-    MainWindow window(runtime.runtime());
-    QVERIFY(showWithWorld(window, kData + "marble-cube.fab"));
-    QVERIFY(waitForSlice(window, 0));
+  // Typing in the fablet editor re-renders the slice with the new text
+  // once typing pauses and the compile finishes, before anything is saved.
+  // veins() is the voxel's share of the light material; halving it darkens
+  // the marble.
+  void fabletTextEditChangesSlicePixels() {
+    MainWindow window(kBestDevice);
+    QVERIFY(openMarbleCube(window));
     const auto before = window.shownSlice();
-    QVERIFY(countSlot(*before, 1) > 100);  // "light"
+    const int light = before->printer.slotOf(1);
+    QVERIFY(countSlot(*before, light) > 1000);
+    const QImage beforePixels = window.sliceView()->grabFramebuffer();
+
+    ui::FabletEditor& editor = *window.fabletEditor();
+    QTextCursor constant = editor.editor()->document()->find("0.5 + 0.5 * sin");
+    QVERIFY(!constant.isNull());
+    QElapsedTimer clock;
+    clock.start();
+    constant.insertText("0.25 + 0.25 * sin");
+    const auto after = nextSlice(window, before);
+    const qint64 editToSliceMs = clock.elapsed();
+    QVERIFY(after != before);
+    QVERIFY(editor.lastGoodBuild()->source.find("0.25 + 0.25 * sin") != std::string::npos);
+    QVERIFY2(countSlot(*after, light) < countSlot(*before, light) * 3 / 4,
+             qPrintable(QString("light voxels %1 -> %2").arg(countSlot(*before, light)).arg(countSlot(*after, light))));
+    QVERIFY(differingPixels(beforePixels, window.sliceView()->grabFramebuffer()) > 500);
+    QVERIFY(!window.document().isModified());  // the edit lives in the editor until saved
+    qInfo("edit to slice: %lld ms, including the %d ms typing pause", editToSliceMs,
+          ui::FabletEditor::kRecompileDelayMs);
+    saveScreenshot(window, "studio_fablet_text_edit");
+  }
+
+  // Uniform edits in the World panel reach the fablet runtime and the
+  // slice: a number (the vein frequency) and a material name. The hover
+  // readout names the voxel's material and mixture.
+  void uniformEditChangesSlicePixels() {
+    MainWindow window(kBestDevice);
+    QVERIFY(openMarbleCube(window));
+    const auto before = window.shownSlice();
+    const int light = before->printer.slotOf(1);
+    const int red = before->printer.slotOf(3);
     const QImage beforePixels = window.sliceView()->grabFramebuffer();
 
     QMouseEvent move(QEvent::MouseMove, QPointF(window.sliceView()->width() / 2.0, window.sliceView()->height() / 2.0),
@@ -148,32 +190,36 @@ class MainWindowTest : public QObject {
              qPrintable(window.hoverText()));
 
     window.worldPanel()->selectObject(0);
-    auto* light = qobject_cast<QDoubleSpinBox*>(window.worldPanel()->editor("uniform:light[0]"));
-    QVERIFY(light);
-    light->setValue(3);  // the red material
-    const auto after = nextSlice(window, before);
-    QVERIFY(after != before);
-    QCOMPARE(countSlot(*after, 1), 0);
-    QVERIFY(countSlot(*after, 3) > countSlot(*before, 3));
+    auto* scale = qobject_cast<QDoubleSpinBox*>(window.worldPanel()->editor("uniform:scale[0]"));
+    QVERIFY(scale);
+    scale->setValue(0.2);
+    const auto afterScale = nextSlice(window, before);
+    QVERIFY(afterScale != before);
     QVERIFY(differingPixels(beforePixels, window.sliceView()->grabFramebuffer()) > 500);
+    QCOMPARE(window.document().world().objects[0].fablet->uniforms.at("scale").get<double>(), 0.2);
+    saveScreenshot(window, "studio_uniform_edit");
+
+    setNameUniform(window, "light", "red");
+    const auto afterLight = nextSlice(window, afterScale);
+    QVERIFY(afterLight != afterScale);
+    QCOMPARE(countSlot(*afterLight, light), 0);
+    // The light voxels turn red; the dither's choices stay (same mixtures).
+    QCOMPARE(countSlot(*afterLight, red), countSlot(*afterScale, red) + countSlot(*afterScale, light));
   }
 
   // Breaking the fablet underlines the error at its line, lists it in the
   // problems list (activating the entry jumps there), and keeps the last
-  // good build and slice; fixing it rebuilds and refreshes the slice.
+  // good build and slice: no new render starts. Fixing it rebuilds and
+  // refreshes the slice.
   void invalidFabletShowsDiagnosticAndKeepsLastGoodSlice() {
-    RecordingRuntime runtime;
-    MainWindow window(runtime.runtime());
-    QVERIFY(showWithWorld(window, kData + "marble-cube.fab"));
+    MainWindow window(kBestDevice);
+    QVERIFY(openMarbleCube(window));
     ui::FabletEditor& editor = *window.fabletEditor();
     QVERIFY(editor.path().endsWith("marble.ofl"));
-    QVERIFY(QTest::qWaitFor([&] { return editor.lastGoodBuild() != nullptr; }, kSliceTimeoutMs));
-    QVERIFY(QTest::qWaitFor([&] { return !runtime.sources->empty(); }, kSliceTimeoutMs));
-    QVERIFY(waitForSlice(window, 0));
     const auto goodBuild = editor.lastGoodBuild();
     const auto goodSlice = window.shownSlice();
     const QImage goodPixels = window.sliceView()->grabFramebuffer();
-    const std::size_t runtimeCalls = runtime.sources->size();
+    const std::uint64_t generation = window.preview()->generation();
 
     // Line 17 is `float v = veins(attr.voxelCenter);`: call an undefined
     // function there.
@@ -191,8 +237,8 @@ class MainWindowTest : public QObject {
     QVERIFY(editor.problems()->item(0)->text().startsWith(QString("%1:").arg(line)));
     QCOMPARE(editor.lastGoodBuild(), goodBuild);
     QTest::qWait(500);  // time for any (wrong) refresh to arrive
+    QCOMPARE(window.preview()->generation(), generation);
     QCOMPARE(window.shownSlice(), goodSlice);
-    QCOMPARE(runtime.sources->size(), runtimeCalls);
     QCOMPARE(differingPixels(goodPixels, window.sliceView()->grabFramebuffer()), 0);
     saveScreenshot(window, "studio_fablet_error");
 
@@ -206,13 +252,57 @@ class MainWindowTest : public QObject {
     QVERIFY(editor.diagnostics().empty());
     QVERIFY(editor.lastGoodBuild() != goodBuild);
     QVERIFY(nextSlice(window, goodSlice) != goodSlice);
-    QVERIFY(runtime.sources->size() > runtimeCalls);
+    QVERIFY(window.preview()->generation() > generation);
+  }
+
+  // What the fablet runtime rejects when it binds a world state (a material
+  // the printer lacks, a uniform the object does not bind) shows in the
+  // status bar and the problems list; the last good slice stays until a
+  // state renders again.
+  void runtimeErrorsShowAndKeepLastGoodSlice() {
+    MainWindow window(kBestDevice);
+    QVERIFY(openMarbleCube(window));
+    ui::FabletEditor& editor = *window.fabletEditor();
+    const ui::ProblemsList& problems = *editor.problems();
+    const auto good = window.shownSlice();
+    const QImage goodPixels = window.sliceView()->grabFramebuffer();
+    QSignalSpy failed(window.preview(), &ui::SlicePreview::renderFailed);
+
+    setNameUniform(window, "light", "unobtainium");
+    QVERIFY(failed.wait(kSliceTimeoutMs));
+    QVERIFY2(problems.runtimeProblem().contains("'unobtainium' is not a material of the printer"),
+             qPrintable(problems.runtimeProblem()));
+    QCOMPARE(problems.count(), 1);
+    QVERIFY2(statusText(window).contains("unobtainium"), qPrintable(statusText(window)));
+    QCOMPARE(window.shownSlice(), good);
+    QCOMPARE(differingPixels(goodPixels, window.sliceView()->grabFramebuffer()), 0);
+    saveScreenshot(window, "studio_runtime_error");
+
+    setNameUniform(window, "light", "light");
+    const auto fixed = nextSlice(window, good);
+    QVERIFY(fixed != good);
+    QVERIFY(problems.runtimeProblem().isEmpty());
+    QCOMPARE(problems.count(), 0);
+    QVERIFY(fixed->slots == good->slots);  // the same world state again
+
+    QTextCursor declaration = editor.editor()->document()->find("float distortion;");
+    QVERIFY(!declaration.isNull());
+    declaration.insertText("float distortion;\n        float extra;");
+    QVERIFY(failed.wait(kSliceTimeoutMs));
+    QVERIFY(editor.diagnostics().empty());  // it compiles; binding fails
+    QVERIFY2(problems.runtimeProblem().contains("uniform 'extra'"), qPrintable(problems.runtimeProblem()));
+    QCOMPARE(window.shownSlice(), fixed);
+
+    editor.editor()->undo();
+    const auto rebound = nextSlice(window, fixed);
+    QVERIFY(rebound != fixed);
+    QVERIFY(problems.runtimeProblem().isEmpty());
   }
 
   // One-click export with a printer profile, from the UI: progress, then
   // the export folder with its manifest.
   void exportRunsFromUi() {
-    MainWindow window;
+    MainWindow window(kBestDevice);
     QVERIFY(showWithWorld(window, kData + "small-cube.fab"));
     window.setExportProfile(kData + "test-printer.json");
     QTemporaryDir out;

@@ -10,6 +10,7 @@ class RecordingStage final : public engine::VolumeStage {
   RecordingStage(std::unique_ptr<engine::VolumeStage> inner, MixtureRecorder& recorder)
       : inner_(std::move(inner)), recorder_(recorder) {}
   int maxMaterials() const override { return inner_->maxMaterials(); }
+  std::size_t bytes() const override { return inner_->bytes(); }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override {
     inner_->evaluate(batch, out);
     recorder_.record(batch, out);

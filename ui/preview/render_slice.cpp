@@ -6,8 +6,14 @@
 
 namespace openfab::ui {
 
-int printLayerCount(const world::FabWorld& world, const engine::StageFactory& stages) {
-  const auto placed = engine::placeObjects(world, engine::frameOf(world.printer), stages);
+int printLayerCount(const world::FabWorld& world) {
+  // The extent is geometry only. Placeholder stages spare making the real
+  // ones (a fablet's kernels, uniforms, textures and nearest-surface data)
+  // just to count layers; renderSlice makes those.
+  const engine::StageFactory placeholder = [](const world::FabWorld&, const world::Object&, std::optional<int>) {
+    return std::unique_ptr<engine::VolumeStage>(std::make_unique<engine::ConstantMaterialStage>(engine::MaterialSlot(0)));
+  };
+  const auto placed = engine::placeObjects(world, engine::frameOf(world.printer), placeholder);
   return int(engine::printExtent(placed).layerCount());
 }
 

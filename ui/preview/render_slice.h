@@ -10,7 +10,7 @@
 namespace openfab::ui {
 
 // Layers of the whole print (build plate to the top of the highest object).
-int printLayerCount(const world::FabWorld& world, const engine::StageFactory& stages);
+int printLayerCount(const world::FabWorld& world);
 
 SliceResult renderSlice(const world::FabWorld& world, int layer, const engine::StageFactory& stages,
                         const CancelToken& cancel);

@@ -78,7 +78,7 @@ void SlicePreview::schedule() {
 void SlicePreview::runJob(const Job& job, SlicePreview* self) {
   const std::uint64_t generation = job.generation;
   try {
-    const int count = printLayerCount(*job.world, job.stages);
+    const int count = printLayerCount(*job.world);
     QMetaObject::invokeMethod(self, [self, generation, count] {
       if (generation != self->generation_ || count == self->layerCount_) return;
       self->layerCount_ = count;

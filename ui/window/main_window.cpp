@@ -15,6 +15,7 @@
 
 #include "core/common/memory.h"
 #include "ui/editor/fablet_editor.h"
+#include "ui/editor/problems_list.h"
 #include "ui/preview/slice_images.h"
 #include "ui/preview/slice_preview.h"
 #include "ui/preview/voxel_readout.h"
@@ -28,16 +29,16 @@
 
 namespace openfab::ui {
 
-MainWindow::MainWindow(FabletRuntime runtime, QWidget* parent)
+MainWindow::MainWindow(const std::string& computeDevice, QWidget* parent)
     : QMainWindow(parent),
-      runtime_(std::move(runtime)),
+      runtime_(openflFabletRuntime(computeDevice)),
       document_(new WorldDocument(this)),
       preview_(new SlicePreview(this)),
       exportJob_(new ExportJob(this)) {
   setWindowIcon(QIcon(":/openfab-studio-256.png"));
   buildViews();
   buildActions();
-  buildStatusBar();
+  buildStatusBar(computeDevice);
 
   connect(document_, &WorldDocument::worldReplaced, this, &MainWindow::onWorldReplaced);
   connect(document_, &WorldDocument::worldChanged, this, [this] {
@@ -54,10 +55,7 @@ MainWindow::MainWindow(FabletRuntime runtime, QWidget* parent)
     layerSpin_->setRange(1, std::max(1, count));
     layerSpin_->setSuffix(tr(" of %1").arg(count));
   });
-  connect(preview_, &SlicePreview::renderFailed, this, [this](const QString& message) {
-    previewStatus_->setText(tr("Preview failed: %1").arg(message));
-    previewStatus_->setToolTip(message);
-  });
+  connect(preview_, &SlicePreview::renderFailed, this, &MainWindow::onRenderFailed);
 
   connect(fabletEditor_, &FabletEditor::buildSucceeded, this, [this](const auto& build) {
     builds_[std::filesystem::path(build->path)] = build;
@@ -134,7 +132,7 @@ void MainWindow::buildViews() {
   resizeDocks({worldDock, editorDock}, {300, 420}, Qt::Horizontal);
 }
 
-void MainWindow::buildStatusBar() {
+void MainWindow::buildStatusBar(const std::string& computeDevice) {
   previewStatus_ = new QLabel;
   deviceLabel_ = new QLabel(tr("Compute: probing..."));
   memoryLabel_ = new QLabel;
@@ -155,7 +153,7 @@ void MainWindow::buildStatusBar() {
   // Vulkan start-up takes a moment; probe off the UI thread.
   connect(&deviceProbe_, &QFutureWatcher<QString>::finished, this,
           [this] { deviceLabel_->setText(tr("Compute: %1").arg(deviceProbe_.result())); });
-  deviceProbe_.setFuture(QtConcurrent::run(computeDeviceDescription));
+  deviceProbe_.setFuture(QtConcurrent::run([computeDevice] { return computeDeviceDescription(computeDevice); }));
   connect(&memoryTimer_, &QTimer::timeout, this, &MainWindow::updateMemory);
   memoryTimer_.start(1000);
   updateMemory();
@@ -204,6 +202,8 @@ void MainWindow::showLayer(int layer) {
 
 void MainWindow::onSliceReady(std::shared_ptr<const SliceResult> slice) {
   shown_ = slice;
+  fabletEditor_->problems()->setRuntimeProblem({});
+  previewStatus_->setToolTip({});
   sliceView_->setImage(slice->width, slice->height, paletteImage(*slice));
   refreshSupportMap();
   previewStatus_->setText(tr("Slice %1 of %2: %3x%4 voxels, rendered in %5 ms")
@@ -211,6 +211,15 @@ void MainWindow::onSliceReady(std::shared_ptr<const SliceResult> slice) {
                               .arg(slice->width).arg(slice->height)
                               .arg(slice->seconds * 1000.0, 0, 'f', 0));
   Q_EMIT sliceShown(slice->layer);
+}
+
+// A world state the engine or the fablet runtime rejects (an unbound or
+// mistyped uniform, a runaway loop): the slice on screen stays, the reason
+// goes to the status bar and the problems list until a render succeeds.
+void MainWindow::onRenderFailed(const QString& message) {
+  previewStatus_->setText(tr("Preview failed, showing the last good slice: %1").arg(message));
+  previewStatus_->setToolTip(message);
+  fabletEditor_->problems()->setRuntimeProblem(message);
 }
 
 void MainWindow::refreshSupportMap() {

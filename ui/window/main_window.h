@@ -6,6 +6,7 @@
 // together; the engine's work happens in SlicePreview and ExportJob.
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include <QFutureWatcher>
 #include <QMainWindow>
@@ -37,7 +38,9 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  explicit MainWindow(FabletRuntime runtime = constantMaterialRuntime(), QWidget* parent = nullptr);
+  // Fablets run on the compute device `computeDevice` selects
+  // (gpu::chooseDevice; empty: the best one), which the status bar names.
+  explicit MainWindow(const std::string& computeDevice, QWidget* parent = nullptr);
   ~MainWindow() override;
 
   // Opens a world; on bad input shows the error (file:line:col or object
@@ -75,11 +78,12 @@ class MainWindow : public QMainWindow {
  private:
   void buildViews();
   void buildActions();
-  void buildStatusBar();
+  void buildStatusBar(const std::string& computeDevice);
   void rebuildRecentMenu();
   void refreshPreview();
   void onWorldReplaced();
   void onSliceReady(std::shared_ptr<const SliceResult> slice);
+  void onRenderFailed(const QString& message);
   void refreshSupportMap();
   void openFabletOf(int object);
   void openFablet(const std::filesystem::path& fablet);

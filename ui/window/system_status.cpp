@@ -5,16 +5,19 @@
 #include <fstream>
 
 #include <QObject>
+#include <QSettings>
 
 #include "core/gpu/instance.h"
 
 namespace openfab::ui {
 
-QString computeDeviceDescription() {
+std::string computeDeviceSelector() { return QSettings().value("compute/device").toString().toStdString(); }
+
+QString computeDeviceDescription(const std::string& selector) {
   try {
     const gpu::Instance instance;
     const auto& devices = instance.devices();
-    const gpu::DeviceInfo& chosen = devices[gpu::chooseDevice(devices, "")];
+    const gpu::DeviceInfo& chosen = devices[gpu::chooseDevice(devices, selector)];
     const bool cpu = chosen.type == VK_PHYSICAL_DEVICE_TYPE_CPU;
     return QString("%1: %2 (Vulkan %3)")
         .arg(cpu ? QObject::tr("CPU Vulkan (lavapipe)") : QObject::tr("GPU"))

@@ -7,6 +7,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPixmap>
 #include <QSpinBox>
 #include <QSplitter>
@@ -208,6 +209,16 @@ void WorldPanel::addUniformEditors(int index) {
     const bool scalar = value.is_number();
     const bool vector = value.is_array() && !value.empty() &&
                         std::all_of(value.begin(), value.end(), [](const auto& v) { return v.is_number(); });
+    if (value.is_string()) {
+      // A material or texture, by name; checked when the preview binds it.
+      auto* edit = new QLineEdit(QString::fromStdString(value.get<std::string>()));
+      edit->setObjectName(QString("uniform:%1").arg(QString::fromStdString(name)));
+      connect(edit, &QLineEdit::editingFinished, this, [this, index, name, edit] {
+        document_.setUniform(index, name, edit->text().toStdString());
+      });
+      form_->addRow(QString::fromStdString(name), edit);
+      continue;
+    }
     if (!scalar && !vector) {
       form_->addRow(QString::fromStdString(name), new QLabel(QString::fromStdString(value.dump())));
       continue;

@@ -2,7 +2,8 @@
 // The World panel: the fab world as a tree (printer, materials with their
 // colours, shapes, objects with their priorities, fablets, textures) and,
 // for the selected object, editors for its priority, position, material
-// and numeric uniform values. Edits go to the WorldDocument at once.
+// and uniform values (numbers and vectors; material and texture names).
+// Edits go to the WorldDocument at once.
 #include <filesystem>
 
 #include <QWidget>
@@ -26,7 +27,8 @@ class WorldPanel : public QWidget {
   int selectedObject() const { return selected_; }
   QTreeWidget* tree() const { return tree_; }
   // The property editors of the selected object, by name ("priority",
-  // "x", "y", "z", "material", "uniform:<name>[<i>]"), for tests and
+  // "x", "y", "z", "material", "uniform:<name>[<i>]" for numbers,
+  // "uniform:<name>" for names), for tests and
   // keyboard users.
   QWidget* editor(const QString& name) const;
 
