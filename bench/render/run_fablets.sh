@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fablet render benchmarks on the armadillo at 300 DPI, one process per run:
 #  - DistanceShell (1 mm skin graded into a core over 2 mm by distance()) at
-#    3 and 6 inches, end to end with PNG output (issue: geometry stages);
+#    3 and 6 inches, end to end: Floyd-Steinberg and PNG output (issue:
+#    geometry stages);
 #  - Marble (3-octave Perlin turbulence), volume phase without output
 #    (issue: OpenFL).
 # Merges the results into bench/results/fablet.json.
@@ -19,8 +20,6 @@ tmp="$(mktemp -d)"
 for size in ${sizes[@]}; do
   "$bin" --height-in "$size" --fablet "$fablets/DistanceShell.ofl" --uniforms "$shell" --dither floyd-steinberg \
     --json "$tmp/shell_png_$size.json"
-  "$bin" --height-in "$size" --fablet "$fablets/DistanceShell.ofl" --uniforms "$shell" --discard \
-    --json "$tmp/shell_discard_$size.json"
 done
 "$bin" --height-in 3 --fablet "$fablets/Marble.ofl" --uniforms "$marble" --discard --json "$tmp/marble_discard_3.json"
 mkdir -p "$root/bench/results"
