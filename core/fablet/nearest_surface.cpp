@@ -11,11 +11,13 @@
 namespace openfab::fablet {
 namespace {
 
-// One Embree device for the process: creating one costs milliseconds and
-// spawns Embree's thread pool, which scenes share.
+// One Embree device for the process: creating one costs milliseconds.
+// No "threads=" setting: Embree built on TBB turns it into a process-wide
+// tbb::global_control, which would cap every parallel loop of the engine
+// at that many threads (measured: "threads=1" left renders on one core).
 RTCDevice embreeDevice() {
   static RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice("threads=1");
+    RTCDevice d = rtcNewDevice(nullptr);
     if (!d) throw std::runtime_error("Embree: cannot create a device");
     return d;
   }();
@@ -70,13 +72,13 @@ struct NearestSurface::Scene {
 
 NearestSurface::NearestSurface(std::vector<glm::vec3> positions, std::vector<std::array<std::uint32_t, 3>> triangles)
     : positions_(std::move(positions)), triangles_(std::move(triangles)), scene_(std::make_unique<Scene>()) {
-  planes_.reserve(triangles_.size());
+  corners_.reserve(triangles_.size());
   for (const auto& t : triangles_) {
-    const glm::vec3 a = positions_[t[0]];
-    const glm::vec3 n = glm::cross(positions_[t[1]] - a, positions_[t[2]] - a);
+    const glm::vec3 a = positions_[t[0]], b = positions_[t[1]], c = positions_[t[2]];
+    const glm::vec3 n = glm::cross(b - a, c - a);
     const float length = glm::length(n);
     // A degenerate triangle has no plane: never reject it.
-    planes_.push_back(length > 0 ? glm::vec4(n / length, glm::dot(n / length, a)) : glm::vec4(0.0f));
+    corners_.push_back({length > 0 ? glm::vec4(n / length, glm::dot(n / length, a)) : glm::vec4(0.0f), a, b, c});
   }
   RTCDevice device = embreeDevice();
   scene_->scene = rtcNewScene(device);
@@ -98,10 +100,9 @@ NearestSurface::NearestSurface(std::vector<glm::vec3> positions, std::vector<std
 NearestSurface::~NearestSurface() = default;
 
 void NearestSurface::consider(const glm::vec3& p, std::uint32_t t, NearestPoint& best) const {
-  const glm::vec4& plane = planes_[t];
-  if (std::abs(glm::dot(glm::vec3(plane), p) - plane.w) > best.distance) return;
-  const auto& tri = triangles_[t];
-  NearestPoint c = closestOnTriangle(p, positions_[tri[0]], positions_[tri[1]], positions_[tri[2]]);
+  const Corners& k = corners_[t];
+  if (std::abs(glm::dot(glm::vec3(k.plane), p) - k.plane.w) > best.distance) return;
+  NearestPoint c = closestOnTriangle(p, k.a, k.b, k.c);
   // Ties go to the lower triangle index, so the answer does not depend on
   // the order candidates are visited in.
   if (c.distance < best.distance || (c.distance == best.distance && t < best.triangle)) {
@@ -113,7 +114,7 @@ void NearestSurface::consider(const glm::vec3& p, std::uint32_t t, NearestPoint&
 std::size_t NearestSurface::bytes() const {
   // Embree's BVH is about as large as the triangles it indexes.
   return positions_.capacity() * sizeof(glm::vec3) + 2 * triangles_.capacity() * sizeof(triangles_[0]) +
-         planes_.capacity() * sizeof(glm::vec4);
+         corners_.capacity() * sizeof(Corners);
 }
 
 NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
@@ -140,8 +141,8 @@ std::vector<NearestSurface::Candidate> NearestSurface::collect(const glm::vec3& 
 }
 
 float NearestSurface::distanceTo(const glm::vec3& p, std::uint32_t t) const {
-  const auto& tri = triangles_[t];
-  return closestOnTriangle(p, positions_[tri[0]], positions_[tri[1]], positions_[tri[2]]).distance;
+  const Corners& k = corners_[t];
+  return closestOnTriangle(p, k.a, k.b, k.c).distance;
 }
 
 NearestPoint NearestSurface::nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, float offset) const {

@@ -79,10 +79,17 @@ class NearestSurface {
   struct Scene;
   std::vector<glm::vec3> positions_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
-  // Unit normal and offset of each triangle's plane: a triangle whose plane
-  // is farther than the best point so far cannot hold a nearer one, which
-  // rejects most candidates before the full closest-point test.
-  std::vector<glm::vec4> planes_;
+  // What a query reads of one triangle, in one cache line: its corners
+  // and the unit normal and offset of its plane. A triangle whose plane is
+  // farther than the best point so far cannot hold a nearer one, which
+  // rejects many candidates before the full closest-point test; keeping
+  // the corners beside the plane saves three scattered vertex reads per
+  // test (queries visit candidates in distance order, not memory order).
+  struct alignas(64) Corners {
+    glm::vec4 plane;
+    glm::vec3 a, b, c;
+  };
+  std::vector<Corners> corners_;
   std::unique_ptr<Scene> scene_;
 };
 

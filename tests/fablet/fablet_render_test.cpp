@@ -90,6 +90,22 @@ TEST(FabletRender, MagicPostcardFrontFaceCarriesTheForegroundToTextureDepth) {
   EXPECT_GT(sink.count(2), 600);  // the spot texture's black patches (about 8 % of the front)
 }
 
+TEST(FabletRender, NearestQueriesGiveTheSameBytesOnOneAndTwoThreads) {
+  const world::FabWorld w = postcardWorld();
+  std::vector<std::map<int, std::vector<std::uint8_t>>> results;
+  for (int threads : {1, 2}) {
+    engine::RenderOptions options;
+    options.threads = threads;
+    options.dither = "floyd-steinberg";
+    options.stages = runtime()->stageFactory();
+    testing::MemorySink sink;
+    const output::RenderStats stats = engine::render(w, options, sink);
+    EXPECT_EQ(stats.threads, threads);
+    results.push_back(sink.layers());
+  }
+  EXPECT_EQ(results[0], results[1]);
+}
+
 TEST(FabletRender, NearestUvOnTheSpotMeshMatchesBruteForce) {
   const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_render";
   std::filesystem::create_directories(dir);

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <thread>
+
+#include <tbb/global_control.h>
 
 #include <glm/geometric.hpp>
 
@@ -49,6 +52,16 @@ TEST(ClosestOnTriangle, RegionsOfTheTriangle) {
   EXPECT_FLOAT_EQ(at({1, -2, 0}).weights.y, 0.5f);
   EXPECT_FLOAT_EQ(at({2, 2, 0}).distance, std::sqrt(2.0f));     // edge bc
   EXPECT_FLOAT_EQ(at({2, 2, 0}).point.x, 1);
+}
+
+TEST(NearestSurface, EmbreeLeavesTheProcessParallelism) {
+  // Embree on TBB turns a "threads=" device setting into a process-wide
+  // tbb::global_control; that once left every render on one core.
+  const Mesh m = load("bunny-closed-6k.obj");
+  NearestSurface surface(m.positions, m.triangles);
+  EXPECT_GT(surface.query(glm::vec3(1000.0f)).distance, 0.0f);
+  EXPECT_GE(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
+            std::size_t(std::thread::hardware_concurrency()));
 }
 
 class NearestOnMesh : public ::testing::TestWithParam<const char*> {};
