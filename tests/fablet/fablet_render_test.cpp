@@ -14,16 +14,13 @@
 #include "core/gpu/reference/texture.h"
 #include "core/world/shape_attributes.h"
 #include "core/world/world_file.h"
+#include "tests/fablet/fablet_test_support.h"
 #include "tests/support/test_worlds.h"
 
 namespace openfab::fablet {
 namespace {
 
-std::shared_ptr<FabletRuntime> runtime() {
-  RuntimeOptions options;
-  if (const char* d = std::getenv("OPENFAB_TEST_DEVICE")) options.device = d;
-  return std::make_shared<FabletRuntime>(options);
-}
+using test::runtime;
 
 const std::string kSamples = OPENFAB_SAMPLES;
 
@@ -92,18 +89,7 @@ TEST(FabletRender, MagicPostcardFrontFaceCarriesTheForegroundToTextureDepth) {
 
 TEST(FabletRender, NearestQueriesGiveTheSameBytesOnOneAndTwoThreads) {
   const world::FabWorld w = postcardWorld();
-  std::vector<std::map<int, std::vector<std::uint8_t>>> results;
-  for (int threads : {1, 2}) {
-    engine::RenderOptions options;
-    options.threads = threads;
-    options.dither = "floyd-steinberg";
-    options.stages = runtime()->stageFactory();
-    testing::MemorySink sink;
-    const output::RenderStats stats = engine::render(w, options, sink);
-    EXPECT_EQ(stats.threads, threads);
-    results.push_back(sink.layers());
-  }
-  EXPECT_EQ(results[0], results[1]);
+  EXPECT_EQ(test::render(w, 1, "floyd-steinberg")->layers(), test::render(w, 2, "floyd-steinberg")->layers());
 }
 
 TEST(FabletRender, NearestUvOnTheSpotMeshMatchesBruteForce) {

@@ -9,18 +9,14 @@
 #include "core/engine/render.h"
 #include "core/fablet/fablet_runtime.h"
 #include "core/gpu/reference/noise.h"
+#include "tests/fablet/fablet_test_support.h"
 #include "tests/support/test_worlds.h"
 
 namespace openfab::fablet {
 namespace {
 
-std::shared_ptr<FabletRuntime> runtime(std::uint32_t loopLimit = openfl::abi::kDefaultLoopLimit) {
-  RuntimeOptions options;
-  if (const char* d = std::getenv("OPENFAB_TEST_DEVICE")) options.device = d;
-  options.compile.loopLimit = loopLimit;
-  options.voxelsPerDispatch = 1000;  // several chunks even for small tests
-  return std::make_shared<FabletRuntime>(options);
-}
+// Small dispatches: several chunks even for small tests.
+std::shared_ptr<FabletRuntime> runtime() { return test::runtime(openfl::abi::kDefaultLoopLimit, 1000); }
 
 world::FabWorld marbleWorld(nlohmann::json uniforms) {
   world::FabWorld w = testing::emptyWorld(100, 0.2, {60, 60, 60});
@@ -87,20 +83,11 @@ TEST(FabletStage, MarbleMixturesMatchTheCppReference) {
 
 TEST(FabletStage, RendersThroughTheEngineIdenticallyOnOneAndTwoThreads) {
   const world::FabWorld w = marbleWorld(kMarble);
-  std::vector<std::map<int, std::vector<std::uint8_t>>> results;
-  for (int threads : {1, 2}) {
-    engine::RenderOptions options;
-    options.threads = threads;
-    options.dither = "floyd-steinberg";
-    options.stages = runtime()->stageFactory();
-    testing::MemorySink sink;
-    engine::render(w, options, sink);
-    EXPECT_GT(sink.count(1), 1000);
-    EXPECT_GT(sink.count(3), 1000);
-    EXPECT_EQ(sink.count(2), 0);
-    results.push_back(sink.layers());
-  }
-  EXPECT_EQ(results[0], results[1]);
+  const auto one = test::render(w, 1, "floyd-steinberg");
+  EXPECT_GT(one->count(1), 1000);
+  EXPECT_GT(one->count(3), 1000);
+  EXPECT_EQ(one->count(2), 0);
+  EXPECT_EQ(one->layers(), test::render(w, 2, "floyd-steinberg")->layers());
 }
 
 TEST(FabletStage, BindingErrorsNameTheObjectAndTheUniform) {
