@@ -25,9 +25,19 @@ struct BadCase {
   std::string expected;    // substring of the message
 };
 
+// An object bound to the fablet file `fablet` with these uniforms.
+std::string fabletObject(const std::string& fablet, const std::string& uniforms) {
+  return R"({"name": "box", "shape": "c", "transform": {"scale": 20, "translate": [10, 10, 0]},
+             "fablet": {"file": ")" + fablet + R"(", "uniforms": )" + uniforms + "}}";
+}
+
 std::vector<BadCase> cases() {
   const std::string garbage = (fs::temp_directory_path() / "openfab_garbage.obj").string();
   writeText(garbage, "v 1 2\nf 1 2 3 4 5\nthis is not an obj file\n");
+  const std::string broken = (fs::temp_directory_path() / "openfab_broken.ofl").string();
+  writeText(broken, "fablet Broken {\n  @Volume(@varying { VolumeAttributes attr }) {\n    return mc;\n  }\n}\n");
+  const std::string marble = std::string(OPENFAB_SAMPLES) + "/fablets/Marble.ofl";
+  const std::string postcard = std::string(OPENFAB_SAMPLES) + "/fablets/MagicPostcard.ofl";
   return {
       {"missing_world", "", "render /nonexistent/w.fab -o OUT", "/nonexistent/w.fab: file not found"},
       {"json_syntax", "{\n  \"printer\": {\n    \"resolution_dpi\": [100 100]\n", "render WORLD -o OUT", "w.fab:3:30: JSON syntax error"},
@@ -60,6 +70,17 @@ std::vector<BadCase> cases() {
                                                        "\"name\": \"white\", \"color\": \"red\""),
        "render WORLD -o OUT", "field 'color': expected \"#rrggbb\""},
       {"no_objects", world("", kCube, ""), "render WORLD -o OUT", "field 'objects': expected a non-empty array"},
+      {"fablet_compile_error", world("", kCube, fabletObject(broken, "{}")), "render WORLD -o OUT",
+       "openfab_broken.ofl:3:12: error"},
+      {"fablet_unbound_uniform", world("", kCube, fabletObject(marble, R"({"light": "white", "dark": "white"})")),
+       "render WORLD -o OUT", "uniform 'scale'"},
+      {"fablet_unknown_material",
+       world("", kCube, fabletObject(marble, R"({"light": "white", "dark": "onyx", "scale": 1, "distortion": 1})")),
+       "render WORLD -o OUT", "'onyx' is not a material of the printer"},
+      {"fablet_unknown_texture",
+       world("", kCube, fabletObject(postcard, R"({"border": [0.1, 0.1], "textureDepth": 0.3, "maxThickness": 1,
+                                                   "fg": "t", "bg": "t", "white": "white", "black": "white"})")),
+       "render WORLD -o OUT", "unknown texture 't'"},
   };
 }
 
