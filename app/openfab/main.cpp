@@ -12,6 +12,7 @@
 #include "app/openfab/export_command.h"
 #include "app/openfab/tiles_command.h"
 #include "core/common/error.h"
+#include "core/gpu/gpu_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"OpenFab: meshes and fablets to printer-ready multi-material voxel slices"};
@@ -32,6 +33,10 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   } catch (const openfab::InputError& e) {
+    std::fprintf(stderr, "openfab: error: %s\n", e.what());
+    return 2;
+  } catch (const openfab::gpu::NoDeviceError& e) {
+    // The environment, not OpenFab, is at fault: no Vulkan device for fablets.
     std::fprintf(stderr, "openfab: error: %s\n", e.what());
     return 2;
   } catch (const openfab::CancelledError&) {

@@ -1,6 +1,8 @@
 // End-to-end tests of `openfab render` and `openfab info`.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_cli.h"
@@ -144,6 +146,23 @@ TEST(Cli, EditingTheFabletRestartsAResumedRender) {
   auto edited = runCli("render " + fab + " -o " + out.string() + " --resume");
   ASSERT_EQ(edited.exitCode, 0) << edited.output;
   EXPECT_EQ(edited.output.find("resumed after slice"), std::string::npos) << edited.output;
+}
+
+TEST(Cli, WithoutVulkanOnlyFabletWorldsFailAndTheyNameTheFix) {
+  const fs::path dir = freshDir("no_vulkan");
+  writeText(dir / "fablet.fab", marbleWorld(dir, 100, 0.5));
+  writeText(dir / "plain.fab", smallWorld("bunny-closed-6k.obj"));
+  // The Vulkan loader finds no driver at all.
+  ::setenv("VK_ICD_FILENAMES", "/nonexistent/openfab-icd.json", 1);
+  ::setenv("VK_DRIVER_FILES", "/nonexistent/openfab-icd.json", 1);
+  auto fablet = runCli("render -q " + (dir / "fablet.fab").string() + " -o " + (dir / "f").string());
+  auto plain = runCli("render -q " + (dir / "plain.fab").string() + " -o " + (dir / "p").string());
+  ::unsetenv("VK_ICD_FILENAMES");
+  ::unsetenv("VK_DRIVER_FILES");
+  EXPECT_EQ(fablet.exitCode, 2) << fablet.output;
+  EXPECT_NE(fablet.output.find("install mesa-vulkan-drivers"), std::string::npos) << fablet.output;
+  EXPECT_FALSE(fs::exists(dir / "f" / "manifest.json"));
+  EXPECT_EQ(plain.exitCode, 0) << plain.output;  // constant materials never touch Vulkan
 }
 
 TEST(Cli, GradedSampleDithersBothMaterialsAcrossSlabs) {
