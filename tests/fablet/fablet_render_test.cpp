@@ -182,7 +182,8 @@ TEST(FabletRender, UnknownTextureIsNamed) {
 }
 
 TEST(FabletRender, SampleWorldsLoadAndBind) {
-  for (const char* sample : {"magic-postcard.fab", "marble-bunny.fab"}) {
+  for (const char* sample : {"magic-postcard.fab", "marble-bunny.fab", "armadillo-shell.fab", "holes-armadillo.fab",
+                             "foam-bunny.fab", "foam-toy.fab", "marble-table.fab", "anisotropic-rods.fab"}) {
     const world::FabWorld w = world::loadFabWorld(kSamples + "/" + sample);
     for (const auto& o : w.objects) EXPECT_NE(runtime()->makeStage(w, o, {}), nullptr) << sample;
   }

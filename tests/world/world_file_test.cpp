@@ -19,7 +19,9 @@ world::FabWorld parse(const std::string& body) {
 }
 
 TEST(WorldFile, EverySampleLoads) {
-  for (const char* name : {"default.fab", "armadillo.fab", "cylinders-3mf.fab", "fandisk-array.fab", "graded-bar.fab", "magic-postcard.fab", "marble-bunny.fab"}) {
+  for (const char* name : {"default.fab", "armadillo.fab", "cylinders-3mf.fab", "fandisk-array.fab", "graded-bar.fab", "magic-postcard.fab", "marble-bunny.fab",
+                           "armadillo-shell.fab", "holes-armadillo.fab", "foam-bunny.fab", "foam-toy.fab",
+                           "marble-table.fab", "anisotropic-rods.fab"}) {
     SCOPED_TRACE(name);
     world::FabWorld w = world::loadFabWorld(kSamples + "/" + name);
     EXPECT_FALSE(w.objects.empty());
