@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
   // The fablet is compiled in memory, so compile time is part of the
   // measured start-up (and of the time to the first slice).
   options.stages = std::make_shared<fablet::FabletRuntime>()->stageFactory();
+  int slices = 0;
+  options.progress = [&](const engine::Progress& p) { slices = p.layersTotal; };
   MemoryLedger ledger;
   output::RenderStats stats;
   std::int64_t occupied = -1;
@@ -117,6 +119,8 @@ int main(int argc, char** argv) {
                            {"cpu_seconds", cpuSeconds},
                            {"voxels_per_cpu_second", stats.voxelsProcessed / cpuSeconds},
                            {"first_slice_seconds", stats.firstSliceSeconds},
+                           {"slices", slices},
+                           {"mean_seconds_per_slice", slices ? stats.wallSeconds / slices : 0.0},
                            {"peak_engine_bytes", stats.peakEngineBytes},
                            {"peak_rss_bytes", peakResidentBytes()}};
   if (occupied >= 0) result["occupied_voxels"] = occupied;

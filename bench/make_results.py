@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Writes bench/RESULTS.md from the JSON reports in bench/results/: the
+render and fablet runs in the columns of the thesis's Table 7.1, set
+against the thesis's own figures, then the stage benchmarks."""
+import datetime
+import json
+import os
+import platform
+import subprocess
+import sys
+
+root = os.path.dirname(os.path.abspath(__file__))
+results = os.path.join(root, "results")
+
+
+def load(name):
+    path = os.path.join(results, name)
+    return json.load(open(path)) if os.path.exists(path) else None
+
+
+def cpu():
+    try:
+        for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
+            if line.startswith("Model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+# Thesis Table 7.1 (one 2.0 GHz processor, 1.5 GB budget): voxels per second.
+THESIS = {"3-inch rhino": 0.12e9 / (7 * 60), "6-inch marble table": 1.2e9 / (25 * 60)}
+
+lines = [
+    "# Benchmark results",
+    "",
+    f"Recorded {datetime.date.today().isoformat()} on {cpu()}, {os.cpu_count()} hardware threads,",
+    "by `bench/run-suite.sh` (each benchmark's JSON is in `bench/results/`).",
+    "",
+    "## Renders (the columns of the thesis's Table 7.1)",
+    "",
+    "| workload | size | voxels | first slice | mean per slice | total | voxels/s | peak RSS |",
+    "|---|---|---|---|---|---|---|---|",
+]
+runs = []
+for name in ("render.json", "fablet.json"):
+    report = load(name)
+    if report:
+        runs += report["runs"]
+for r in runs:
+    per_slice = r.get("mean_seconds_per_slice")
+    lines.append(
+        "| {} | {:g} in | {:.3g} G | {:.2f} s | {} | {:.1f} s | {:.1f} M | {} MB |".format(
+            r["benchmark"], r["height_in"], r["voxels"] / 1e9, r["first_slice_seconds"],
+            f"{per_slice * 1000:.0f} ms" if per_slice else "n/a", r["wall_seconds"],
+            r["voxels_per_second"] / 1e6, r["peak_rss_bytes"] >> 20))
+lines += ["", "Thesis, for comparison: " + ", ".join(
+    f"{k} {v / 1e6:.2f} M voxels/s" for k, v in THESIS.items()) + " (target: 100 times these).", ""]
+
+openfl = load("openfl.json")
+if openfl:
+    v = openfl["volume_phase"]
+    lines += ["## OpenFL", "",
+              f"Marble fablet on {openfl['device']}: compile {openfl['compile_ms']['median']:.0f} ms "
+              f"(target {openfl['compile_ms']['target']}), volume phase {v['mvoxels_per_s']:.1f} M voxels/s "
+              f"(target {v['target_mvoxels_per_s']}), first slab {openfl['first_slab_ms']['value']:.0f} ms "
+              f"(target {openfl['first_slab_ms']['target']}).", ""]
+studio = load("studio.json")
+if studio:
+    lines += ["## Studio", "",
+              f"Edit to slice, {studio['object']}, {studio['dpi']} DPI: median "
+              f"{studio['edit_to_slice_ms']['median']:.0f} ms after the typing pause (target {studio['target_ms']} ms).", ""]
+dither = load("dither.json")
+if dither:
+    lines += ["## Dithering", "", "See `bench/results/dither.json` and docs/dithering.md "
+              "(per method, slab and thread count, before and after).", ""]
+out = os.path.join(root, "RESULTS.md")
+open(out, "w").write("\n".join(lines))
+print(open(out).read())
