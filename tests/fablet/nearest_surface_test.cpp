@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <random>
-#include <thread>
-
 #include <tbb/global_control.h>
+#include <tbb/info.h>
 
 #include <glm/geometric.hpp>
 
@@ -60,8 +59,9 @@ TEST(NearestSurface, EmbreeLeavesTheProcessParallelism) {
   const Mesh m = load("bunny-closed-6k.obj");
   NearestSurface surface(m.positions, m.triangles);
   EXPECT_GT(surface.query(glm::vec3(1000.0f)).distance, 0.0f);
+  // TBB's own count (the process's CPU mask), not the machine's cores.
   EXPECT_GE(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
-            std::size_t(std::thread::hardware_concurrency()));
+            std::size_t(tbb::info::default_concurrency()));
 }
 
 class NearestOnMesh : public ::testing::TestWithParam<const char*> {};
