@@ -57,6 +57,14 @@ for r in runs:
 lines += ["", "Thesis, for comparison: " + ", ".join(
     f"{k} {v / 1e6:.2f} M voxels/s" for k, v in THESIS.items()) + " (target: 100 times these).", ""]
 
+stages = load("stages.json")
+if stages:
+    lines += ["## Stages (Google Benchmark, one thread unless the stage parallelises itself)", "",
+              "| stage | time per iteration | items/s |", "|---|---|---|"]
+    for b in stages["benchmarks"]:
+        lines.append(f"| {b['name']} | {b['real_time']:.3g} {b['time_unit']} | {b.get('items_per_second', 0) / 1e6:.1f} M |")
+    lines.append("")
+
 openfl = load("openfl.json")
 if openfl:
     v = openfl["volume_phase"]

@@ -1,0 +1,161 @@
+// Micro-benchmarks of the pipeline's stages (Google Benchmark), each on a
+// real input: the armadillo at 300 DPI for voxelization and nearest-surface
+// queries, the Marble fablet's volume phase on the compute device, one
+// Floyd-Steinberg layer of a two-material gradient, and one slice's PNG.
+// bench/run-suite.sh writes their JSON to bench/results/stages.json.
+#include <benchmark/benchmark.h>
+
+#include <numeric>
+
+#include "core/dither/ditherer.h"
+#include "core/engine/placed_object.h"
+#include "core/fablet/fablet_runtime.h"
+#include "core/fablet/nearest_cells.h"
+#include "core/fablet/nearest_surface.h"
+#include "core/geometry/mesh_reader.h"
+#include "core/output/png_encode.h"
+#include "core/voxel/parity_voxelizer.h"
+#include "core/world/transform.h"
+
+namespace {
+
+using namespace openfab;
+
+// The armadillo 3 inches tall at 300 DPI, in the middle of a build volume.
+const world::FabWorld& armadilloWorld() {
+  static const world::FabWorld w = [] {
+    world::FabWorld world;
+    world.printer.dpiX = world.printer.dpiY = 300;
+    world.printer.layerThicknessMm = 25.4 / 300;
+    world.printer.buildVolumeMm = {200, 200, 200};
+    world.addMaterial(1, "a", {240, 240, 240});
+    world.addMaterial(2, "b", {40, 40, 40});
+    const std::string mesh = std::string(OPENFAB_SOURCE_DIR) + "/samples/meshes/armadillo-closed-29k.obj";
+    world::Object o;
+    o.name = "armadillo";
+    o.shape = world.addShape("armadillo", geometry::readMeshFile(mesh), mesh);
+    o.transform = world::parseTransform({{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", 76.2}, {"place_at", {100, 100}}},
+                                        *world.shapes[0].mesh, world::JsonFields(nlohmann::json::object(), "bench"));
+    o.materialId = 1;
+    world.addObject(o);
+    return world;
+  }();
+  return w;
+}
+
+// One layer through the middle of the armadillo: crossings and inside runs
+// (items: the voxels of the layer window, classified by their runs).
+void VoxelizeLayer(benchmark::State& state) {
+  const world::FabWorld& w = armadilloWorld();
+  const auto placed = engine::placeObjects(w, engine::frameOf(w.printer), engine::makeConstantStage);
+  const engine::PlacedObject& o = placed[0];
+  const voxel::LayerWindow window{(o.bounds.layerLo + o.bounds.layerHi) / 2, o.bounds.rowLo, o.bounds.rowHi,
+                                  o.bounds.colLo, o.bounds.colHi};
+  std::vector<std::uint32_t> candidates;
+  for (std::uint32_t t = 0; t < o.triangles.size(); ++t)
+    if (o.triangles[t].firstLayer <= window.layer && o.triangles[t].lastLayer >= window.layer) candidates.push_back(t);
+  std::vector<voxel::Crossing> crossings;
+  std::vector<voxel::Run> runs;
+  std::int64_t openRows = 0;
+  state.counters["triangles"] = double(candidates.size());
+  for (auto _ : state) {
+    crossings.clear();
+    runs.clear();
+    voxel::collectCrossings(o.triangles, candidates, window, crossings);
+    voxel::crossingsToRuns(crossings, window, runs, openRows);
+    benchmark::DoNotOptimize(runs.data());
+  }
+  state.counters["runs"] = double(runs.size());
+  state.SetItemsProcessed(state.iterations() * std::int64_t(window.rowHi - window.rowLo) * (window.colHi - window.colLo));
+}
+BENCHMARK(VoxelizeLayer)->Unit(benchmark::kMillisecond);
+
+// Exact nearest-surface queries for a block of 64 rows x 8 layers through
+// the armadillo's middle (one layer of cells), the cells' construction
+// included, as a slab pays it.
+void NearestCellsBlock(benchmark::State& state) {
+  const world::FabWorld& w = armadilloWorld();
+  std::vector<glm::vec3> positions;
+  for (const auto& p : w.placedPositions(w.objects[0])) positions.emplace_back(p);
+  const fablet::NearestSurface surface(positions, w.shapes[0].mesh->triangles);
+  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
+  const auto placed = engine::placeObjects(w, frame, engine::makeConstantStage);
+  const engine::VoxelBounds& b = placed[0].bounds;
+  std::vector<glm::ivec3> voxels;
+  const int midRow = (b.rowLo + b.rowHi) / 2, midLayer = ((b.layerLo + b.layerHi) / 2) & ~7;
+  for (int z = midLayer; z < midLayer + 8; ++z)
+    for (int row = midRow - 32; row < midRow + 32; ++row)
+      for (int x = b.colLo; x < b.colHi; ++x) voxels.push_back({x, row, z});
+  for (auto _ : state) {
+    fablet::NearestCells cells(surface, frame);
+    cells.prepare(voxels);
+    float sum = 0;
+    for (const glm::ivec3& v : voxels) sum += cells.query(v).distance;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(voxels.size()));
+}
+BENCHMARK(NearestCellsBlock)->Unit(benchmark::kMillisecond);
+
+// The Marble fablet's volume phase on 2^20 voxels of one slab.
+void MarbleVolumeStage(benchmark::State& state) {
+  world::FabWorld w = armadilloWorld();
+  w.objects[0].materialId.reset();
+  w.objects[0].fablet = world::FabletBinding{std::string(OPENFAB_SOURCE_DIR) + "/samples/fablets/Marble.ofl",
+                                             {{"light", "a"}, {"dark", "b"}, {"scale", 0.35}, {"distortion", 5.0}}};
+  auto stage = std::make_shared<fablet::FabletRuntime>()->makeStage(w, w.objects[0], {});
+  engine::SlabInfo slab;
+  slab.columns = 1024;
+  slab.rows = 64;
+  slab.layers = 16;
+  slab.originColumn = 500;
+  slab.originRow = 500;
+  slab.firstLayer = 400;
+  slab.frame = engine::frameOf(w.printer);
+  std::vector<engine::VoxelSpan> spans;
+  for (int z = 0; z < slab.layers; ++z)
+    for (int y = 0; y < slab.rows; ++y) spans.push_back({z, y, 0, slab.columns});
+  engine::MixtureGrid mixtures(slab.voxelCount(), stage->maxMaterials());
+  for (auto _ : state) stage->evaluate({slab, spans}, mixtures);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(slab.voxelCount()));
+}
+BENCHMARK(MarbleVolumeStage)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Floyd-Steinberg over one 1800 x 1800 layer of a two-material gradient.
+void FloydSteinbergLayer(benchmark::State& state) {
+  const int n = 1800;
+  engine::MixtureGrid mixtures(std::size_t(n) * n, 2);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const float t = float(x) / n;
+      const engine::MaterialSlot slots[2] = {1, 2};
+      const float amounts[2] = {1 - t, t};
+      mixtures.set(std::size_t(y) * n + x, slots, amounts);
+    }
+  auto ditherer = dither::makeDitherer("floyd-steinberg");
+  std::vector<std::uint8_t> out(std::size_t(n) * n);
+  for (auto _ : state) ditherer->ditherSlab(mixtures, {n, n, 1, 0}, out);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(n) * n);
+}
+BENCHMARK(FloydSteinbergLayer)->Unit(benchmark::kMillisecond);
+
+// One 3600 x 3600 slice (12 inches at 300 DPI) of disc-shaped runs to PNG.
+void EncodeSlicePng(benchmark::State& state) {
+  const int n = 3600;
+  for (auto _ : state) {
+    const auto png = output::encodePng({n, n, 3, 8, 1}, [&](int row, std::uint8_t* out) {
+      for (int x = 0; x < n; ++x) {
+        const int dx = x - n / 2, dy = row - n / 2;
+        const std::uint8_t v = dx * dx + dy * dy < n * n / 5 ? 240 : 0;
+        out[3 * x] = out[3 * x + 1] = out[3 * x + 2] = v;
+      }
+    });
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(n) * n);
+}
+BENCHMARK(EncodeSlicePng)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
