@@ -70,13 +70,13 @@ void NearestCells::build(const glm::ivec3& cell, float& bound, Cell& out) const 
     const glm::ivec3 corner = first + glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1) * (1 << (kCellBits - 1));
     Octant& oct = out.octants[o];
     oct.centre = centreMm(corner + glm::ivec3(1 << (kCellBits - 2))) - half;
-    const float dOct = surface_.nearestAmong(oct.centre, all, glm::length(oct.centre - c)).distance;
+    const float dOct = surface_.nearestAmong(oct.centre, all, c).distance;
     const float limit = (dOct + 2 * octantRadius) * 1.0001f + 1e-5f;
     const float shift = glm::length(oct.centre - c);
     for (const NearestSurface::Candidate& k : all) {
       if (k.distance - shift > limit) break;  // sorted: no later one is near enough
-      const float dk = surface_.distanceTo(oct.centre, k.triangle);
-      if (dk <= limit) oct.candidates.push_back({dk, k.triangle});
+      const NearestSurface::Candidate near = surface_.candidate(oct.centre, k.triangle);
+      if (near.distance <= limit) oct.candidates.push_back(near);
     }
     std::sort(oct.candidates.begin(), oct.candidates.end());
   }
@@ -87,7 +87,7 @@ NearestPoint NearestCells::query(const glm::ivec3& v) const {
   constexpr int b = kCellBits - 1;
   const Octant& oct = cell.octants[((v.x >> b) & 1) | ((v.y >> b) & 1) << 1 | ((v.z >> b) & 1) << 2];
   const glm::vec3 p = centreMm(v);
-  return surface_.nearestAmong(p, oct.candidates, glm::length(p - oct.centre));
+  return surface_.nearestAmong(p, oct.candidates, oct.centre);
 }
 
 std::size_t NearestCells::bytes() const {

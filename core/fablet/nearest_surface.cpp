@@ -31,21 +31,15 @@ struct QueryState {
 };
 
 struct CollectState {
-  const std::vector<glm::vec3>* positions;
-  const std::vector<std::array<std::uint32_t, 3>>* triangles;
+  const NearestSurface* surface;
   glm::vec3 c;
   float radius;
   std::vector<NearestSurface::Candidate>* out;
 };
 
-bool collectTriangle(RTCPointQueryFunctionArguments* args) {
-  auto* s = static_cast<CollectState*>(args->userPtr);
-  const auto& t = (*s->triangles)[args->primID];
-  const auto& pos = *s->positions;
-  const float d = NearestSurface::closestOnTriangle(s->c, pos[t[0]], pos[t[1]], pos[t[2]]).distance;
-  if (d <= s->radius) s->out->push_back({d, args->primID});
-  return false;
-}
+// Rounding a unit vector's components to 1/127 moves it by at most
+// sqrt(3) / 254 < 0.007; bounds subtract this much of |p - c|.
+constexpr float kDirectionError = 0.007f;
 
 // One Embree point query around p; `visit` sees every triangle whose
 // bounds meet the sphere.
@@ -134,23 +128,43 @@ NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
 
 std::vector<NearestSurface::Candidate> NearestSurface::collect(const glm::vec3& c, float radius) const {
   std::vector<Candidate> out;
-  CollectState state{&positions_, &triangles_, c, radius, &out};
-  pointQuery(scene_->scene, c, radius, collectTriangle, &state);
+  CollectState state{this, c, radius, &out};
+  pointQuery(scene_->scene, c, radius, [](RTCPointQueryFunctionArguments* args) {
+    auto* s = static_cast<CollectState*>(args->userPtr);
+    const Candidate k = s->surface->candidate(s->c, args->primID);
+    if (k.distance <= s->radius) s->out->push_back(k);
+    return false;
+  }, &state);
   std::sort(out.begin(), out.end());
   return out;
 }
 
-float NearestSurface::distanceTo(const glm::vec3& p, std::uint32_t t) const {
+NearestSurface::Candidate NearestSurface::candidate(const glm::vec3& c, std::uint32_t t) const {
   const Corners& k = corners_[t];
-  return closestOnTriangle(p, k.a, k.b, k.c).distance;
+  const NearestPoint q = closestOnTriangle(c, k.a, k.b, k.c);
+  Candidate out{q.distance, t, {}};
+  if (q.distance > 0) {
+    const glm::vec3 u = (c - q.point) / q.distance;
+    for (int a = 0; a < 3; ++a) out.direction[a] = static_cast<std::int8_t>(std::lround(std::clamp(u[a], -1.0f, 1.0f) * 127));
+  }
+  return out;
 }
 
-NearestPoint NearestSurface::nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, float offset) const {
+NearestPoint NearestSurface::nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates,
+                                          const glm::vec3& centre) const {
+  const glm::vec3 offset = p - centre;
+  const float length = glm::length(offset);
+  const glm::vec3 scaled = offset * (1.0f / 127);
   NearestPoint best;
   for (const Candidate& k : candidates) {
+    // The margins keep float rounding from skipping an exact tie.
+    const float margin = 1e-5f * (1.0f + k.distance);
     // |p - T| >= |c - T| - |p - c|: no later candidate can beat the best.
-    // The margin keeps float rounding from skipping an exact tie.
-    if (k.distance - offset - 1e-5f * (1.0f + k.distance) > best.distance) break;
+    if (k.distance - length - margin > best.distance) break;
+    // Convexity: |p - T| >= |c - T| + u . (p - c), u known to 1/127.
+    const float bound = k.distance + scaled.x * k.direction[0] + scaled.y * k.direction[1] +
+                        scaled.z * k.direction[2] - (k.direction == std::array<std::int8_t, 4>{} ? length : kDirectionError * length);
+    if (bound - margin > best.distance) continue;
     consider(p, k.triangle, best);
   }
   return best;

@@ -45,10 +45,16 @@ class NearestSurface {
   // query. Thread-safe.
   NearestPoint query(const glm::vec3& p, float radius = std::numeric_limits<float>::infinity()) const;
 
-  // A triangle and its distance to some reference point (a cell centre).
+  // A triangle, its distance to some reference point c (a cell centre),
+  // and the direction u from its closest point to c, in 1/127 steps (zero
+  // when c lies on it). Distance to a triangle is a convex function whose
+  // gradient at c is u, so d(p) >= distance + u . (p - c) for every p: a
+  // bound that sees on which side of c a candidate lies, where
+  // distance - |p - c| does not.
   struct Candidate {
     float distance;
     std::uint32_t triangle;
+    std::array<std::int8_t, 4> direction{};  // x, y, z, unused
     // Nearest first; ties by index, so lists never depend on BVH order.
     bool operator<(const Candidate& o) const {
       return distance < o.distance || (distance == o.distance && triangle < o.triangle);
@@ -56,14 +62,14 @@ class NearestSurface {
   };
   // Every triangle within `radius` of `c`, nearest first (ties by index).
   std::vector<Candidate> collect(const glm::vec3& c, float radius) const;
+  // Triangle t as a candidate relative to c.
+  Candidate candidate(const glm::vec3& c, std::uint32_t t) const;
   // The nearest point to `p` among `candidates` (sorted as collect() gives
-  // them, relative to a centre `offset` away from p). The scan stops at the
-  // first candidate whose lower bound distance - offset exceeds the best
-  // found, so usually only the first few are tested.
-  NearestPoint nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, float offset) const;
-
-  // Distance from p to triangle t.
-  float distanceTo(const glm::vec3& p, std::uint32_t t) const;
+  // them, relative to `centre`). The scan stops at the first candidate
+  // whose lower bound distance - |p - centre| exceeds the best found, and
+  // skips those whose convexity bound (see Candidate) does, so only a few
+  // get the full closest-point test.
+  NearestPoint nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, const glm::vec3& centre) const;
 
   std::size_t triangleCount() const { return triangles_.size(); }
   std::size_t bytes() const;
