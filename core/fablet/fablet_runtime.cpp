@@ -84,11 +84,13 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
   }
   textures.writeDescriptors(uniforms);
 
+  const auto& mesh = *world.shapes[object.shape].mesh;
+  const std::vector<glm::dvec3> placedMm = world.placedPositions(object);
+  const voxel::VoxelFrame frame = engine::frameOf(world.printer);
   // Buffers hold at most voxelsPerDispatch voxels, and no more than the
   // object's bounding box, so many small objects (instances) stay small.
   geometry::Box3 box;
-  for (const auto& p : world.placedPositions(object)) box.extend(p);
-  const voxel::VoxelFrame frame = engine::frameOf(world.printer);
+  for (const auto& p : placedMm) box.extend(p);
   double boxVoxels = 1;
   for (int a = 0; a < 3; ++a) boxVoxels *= std::ceil(box.size()[a] / frame.voxelSizeMm[a]) + 1;
   const std::size_t capacity =
@@ -100,10 +102,7 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
   std::shared_ptr<const NearestSurface> surface;
   std::shared_ptr<const NearestAttributes> attributes;
   if (usesDistance || usesNearest) {
-    const auto& mesh = *world.shapes[object.shape].mesh;
-    std::vector<glm::vec3> placed;
-    placed.reserve(mesh.positions.size());
-    for (const auto& p : world.placedPositions(object)) placed.emplace_back(p);
+    std::vector<glm::vec3> placed(placedMm.begin(), placedMm.end());
     if (usesNearest) {
       std::unique_ptr<Kernel> surfaceKernel;
       if (fablet->surface)
@@ -116,8 +115,7 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
   }
   auto volume = std::make_unique<Kernel>(gpu, *fablet, "volume", capacity, uniforms, textures.texels);
   return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(),
-                                             usesDistance, std::move(surface), std::move(attributes),
-                                             engine::frameOf(world.printer));
+                                             usesDistance, std::move(surface), std::move(attributes), frame);
 }
 
 }  // namespace openfab::fablet

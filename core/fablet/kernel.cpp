@@ -45,7 +45,6 @@ int Kernel::index(const std::string& role) const {
   return -1;
 }
 
-bool Kernel::has(const std::string& role) const { return index(role) >= 0; }
 
 std::uint32_t Kernel::elementWords(const std::string& role) const {
   const int i = index(role);
@@ -57,11 +56,6 @@ std::span<std::uint32_t> Kernel::words(const std::string& role) {
   const int i = index(role);
   if (i < 0) throw std::logic_error("kernel has no binding '" + role + "'");
   return buffers_[i].as<std::uint32_t>();
-}
-
-std::span<float> Kernel::floats(const std::string& role) {
-  const auto w = words(role);
-  return {reinterpret_cast<float*>(w.data()), w.size()};
 }
 
 void Kernel::run(std::uint32_t count, std::span<const std::byte> push) {

@@ -26,12 +26,10 @@ class Kernel {
          std::size_t elementCapacity, std::span<const std::uint8_t> uniforms, std::span<const std::uint32_t> texels);
 
   std::size_t capacity() const { return capacity_; }
-  bool has(const std::string& role) const;
   // Words per element of a per-element role.
   std::uint32_t elementWords(const std::string& role) const;
   // The mapped buffer of a role; per-element ones hold capacity() elements.
   std::span<std::uint32_t> words(const std::string& role);
-  std::span<float> floats(const std::string& role);
 
   // Runs `count` <= capacity() elements; `push` follows the dispatch header.
   // Throws the InputError of a runaway loop or an overfull voxel, naming the

@@ -90,11 +90,4 @@ NearestPoint NearestCells::query(const glm::ivec3& v) const {
   return surface_.nearestAmong(p, oct.candidates, oct.centre);
 }
 
-std::size_t NearestCells::bytes() const {
-  std::size_t total = cells_.size() * (sizeof(Cell) + 16);
-  for (const auto& [k, cell] : cells_)
-    for (const Octant& o : cell.octants) total += o.candidates.capacity() * sizeof(NearestSurface::Candidate);
-  return total;
-}
-
 }  // namespace openfab::fablet

@@ -51,7 +51,6 @@ class NearestCells {
   NearestPoint query(const glm::ivec3& v) const;
 
   std::size_t cellCount() const { return cells_.size(); }
-  std::size_t bytes() const;
 
  private:
   struct Octant {

@@ -71,7 +71,6 @@ class NearestSurface {
   // get the full closest-point test.
   NearestPoint nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, const glm::vec3& centre) const;
 
-  std::size_t triangleCount() const { return triangles_.size(); }
   std::size_t bytes() const;
 
   // The closest point of triangle (a, b, c) to p, with its barycentric
