@@ -3,6 +3,7 @@
 add_subdirectory(common)    # errors, atomic files, hashing, memory accounting
 add_subdirectory(world)     # fab world: printer, materials, shapes, objects
 add_subdirectory(geometry)  # meshes, mesh files, transforms, mesh checks
+add_subdirectory(tessellate) # micropolygons: patches, crack-free tessellation, the surface phase
 add_subdirectory(voxel)     # solid voxelization by the parity rule
 add_subdirectory(openfl)    # fablet language: OpenFL to GLSL to SPIR-V, fablet cache
 add_subdirectory(support)   # support material below overhangs
@@ -19,6 +20,6 @@ add_subdirectory(export)    # printer profiles, exporters: masks, SL1, meshes, 3
 # openfab_core: the whole engine as one link target for apps and tests.
 add_library(openfab_core INTERFACE)
 target_link_libraries(openfab_core INTERFACE
-  openfab_common openfab_world openfab_geometry openfab_voxel openfab_openfl
+  openfab_common openfab_world openfab_geometry openfab_tessellate openfab_voxel openfab_openfl
   openfab_support openfab_dither openfab_material openfab_fea openfab_tiles openfab_engine openfab_fablet openfab_output openfab_export
   openfab_gpu_reference openfab_gpu)

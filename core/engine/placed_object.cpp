@@ -1,6 +1,7 @@
 #include "core/engine/placed_object.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <numeric>
 
 #include <tbb/parallel_for.h>
@@ -10,15 +11,36 @@
 namespace openfab::engine {
 namespace {
 
-PlacedObject placePart(const world::FabWorld& world, int objectIndex, const voxel::VoxelFrame& frame,
-                       const std::vector<std::uint32_t>& triangleIds, std::string name) {
-  const world::Object& o = world.objects[objectIndex];
-  const auto& mesh = *world.shapes[o.shape].mesh;
-  PlacedObject p;
-  p.name = std::move(name);
-  p.objectIndex = objectIndex;
-  p.priority = o.priority;
+bool displaces(const PlacedObject& p) {
+  const tessellate::SurfacePhase* surface = p.stage->surfacePhase();
+  return surface && surface->bound() > 0;
+}
 
+// Places a part whose surface phase displaces it: the displaced surface
+// must stay inside the build volume, as the mesh itself must.
+void placeDisplaced(const world::FabWorld& world, const voxel::VoxelFrame& frame, PlacedObject& p) {
+  p.displaced = std::make_unique<DisplacedSurface>(*p.stage->surfacePhase(), frame);
+  const geometry::Box3& box = p.displaced->box();
+  for (int a = 0; a < 3; ++a) {
+    const double eps = 1e-9 * world.printer.buildVolumeMm[a];
+    if (box.lo[a] < -eps || box.hi[a] > world.printer.buildVolumeMm[a] + eps) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "its displaced surface leaves the build volume along %c: spans %.3f..%.3f mm, volume is 0..%.3f mm",
+                    "xyz"[a], box.lo[a], box.hi[a], world.printer.buildVolumeMm[a]);
+      throw InputError((world.file.empty() ? std::string("fab world") : world.file.string()) + ": object '" +
+                           world.objects[p.objectIndex].name + "'",
+                       buf);
+    }
+  }
+  p.setBounds(box, frame, world.printer);
+}
+
+// Places one part from its mesh.
+void placePart(const world::FabWorld& world, const voxel::VoxelFrame& frame,
+               const std::vector<std::uint32_t>& triangleIds, PlacedObject& p) {
+  const world::Object& o = world.objects[p.objectIndex];
+  const auto& mesh = *world.shapes[o.shape].mesh;
   const std::vector<glm::dvec3> moved = world.placedPositions(o);
 
   geometry::Box3 box;
@@ -31,15 +53,23 @@ PlacedObject placePart(const world::FabWorld& world, int objectIndex, const voxe
   std::stable_sort(p.triangles.begin(), p.triangles.end(),
                    [](const auto& a, const auto& b) { return a.firstLayer < b.firstLayer; });
   p.triangles.shrink_to_fit();
-
-  // Voxels whose centres can be inside: centres within the box.
-  auto lo = [&](int a) { return static_cast<std::int32_t>(voxel::firstCentreAtOrAbove(frame.toFixed(box.lo[a], a))); };
-  auto hi = [&](int a) { return static_cast<std::int32_t>(voxel::lastCentreAtOrBelow(frame.toFixed(box.hi[a], a)) + 1); };
-  p.bounds = {lo(0), hi(0), lo(1), hi(1), lo(2), hi(2)};
-  return p;
+  p.setBounds(box, frame, world.printer);
 }
 
 }  // namespace
+
+void PlacedObject::setBounds(const geometry::Box3& box, const voxel::VoxelFrame& frame, const world::Printer& printer) {
+  // Voxels whose centres can be inside: centres within the box, and within
+  // the build volume (a displaced surface may reach past it).
+  auto lo = [&](int a) {
+    return static_cast<std::int32_t>(voxel::firstCentreAtOrAbove(frame.toFixed(std::max(box.lo[a], 0.0), a)));
+  };
+  auto hi = [&](int a) {
+    return static_cast<std::int32_t>(
+        voxel::lastCentreAtOrBelow(frame.toFixed(std::min(box.hi[a], printer.buildVolumeMm[a]), a)) + 1);
+  };
+  bounds = {lo(0), hi(0), lo(1), hi(1), lo(2), hi(2)};
+}
 
 voxel::VoxelFrame frameOf(const world::Printer& printer) {
   voxel::VoxelFrame f;
@@ -82,12 +112,20 @@ std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel
     }
   }
   std::vector<PlacedObject> placed(parts.size());
-  tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t k) {
-    placed[k] = placePart(world, parts[k].object, frame, parts[k].triangles, parts[k].name);
-  });
-  // Stages are made serially: factories may compile or load resources.
-  for (std::size_t k = 0; k < parts.size(); ++k)
+  // Stages are made first and serially: factories may compile or load
+  // resources, and a stage's surface phase decides how its part is placed.
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    placed[k].name = parts[k].name;
+    placed[k].objectIndex = parts[k].object;
+    placed[k].priority = world.objects[parts[k].object].priority;
     placed[k].stage = stages(world, world.objects[parts[k].object], parts[k].material);
+  }
+  tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t k) {
+    if (!displaces(placed[k])) placePart(world, frame, parts[k].triangles, placed[k]);
+  });
+  // Displaced parts run their surface phase on the device, one at a time.
+  for (auto& p : placed)
+    if (displaces(p)) placeDisplaced(world, frame, p);
   std::stable_sort(placed.begin(), placed.end(), [](const auto& a, const auto& b) { return a.priority > b.priority; });
   return placed;
 }

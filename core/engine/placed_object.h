@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/engine/displaced_surface.h"
 #include "core/engine/volume_stage.h"
 #include "core/voxel/fixed_triangle.h"
 #include "core/world/fab_world.h"
@@ -26,10 +27,15 @@ struct PlacedObject {
   std::string name;
   int objectIndex = 0;  // into FabWorld::objects
   int priority = 0;
-  std::vector<voxel::FixedTriangle> triangles;  // sorted by firstLayer
-  VoxelBounds bounds;
+  std::vector<voxel::FixedTriangle> triangles;  // sorted by firstLayer; empty when displaced
+  VoxelBounds bounds;                           // grown by the displacement bound
   std::unique_ptr<VolumeStage> stage;
+  // Set when the stage's surface phase displaces the surface: the micro
+  // triangles are then made slab by slab instead of `triangles`.
+  std::unique_ptr<DisplacedSurface> displaced;
   std::size_t bytes() const { return triangles.capacity() * sizeof(voxel::FixedTriangle); }
+  // Voxels of the build volume the object can reach.
+  void setBounds(const geometry::Box3& box, const voxel::VoxelFrame& frame, const world::Printer& printer);
 };
 
 // Makes the volume stage of one part of an object; `materialId` is the

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <thread>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -28,8 +29,17 @@ struct ActiveObject {
   int ownerId;                          // 1-based, in priority order
   std::size_t nextTriangle = 0;         // first triangle not yet swept in
   std::vector<std::uint32_t> triangles; // those that can cut this slab
+  const std::vector<voxel::FixedTriangle>* source = nullptr;  // what `triangles` index
 
   void sweep(int firstLayer, int lastLayer) {
+    if (object->displaced) {
+      // A displaced surface makes this slab's micro triangles itself.
+      source = &object->displaced->trianglesFor(firstLayer, lastLayer);
+      triangles.resize(source->size());
+      std::iota(triangles.begin(), triangles.end(), 0u);
+      return;
+    }
+    source = &object->triangles;
     auto& tris = object->triangles;
     std::erase_if(triangles, [&](std::uint32_t t) { return tris[t].lastLayer < firstLayer; });
     while (nextTriangle < tris.size() && tris[nextTriangle].firstLayer <= lastLayer) {
@@ -102,8 +112,9 @@ class Renderer {
     const bool support = options_.support.value_or(world_.render.support) && world_.printer.supportMaterialId;
     if (support) {
       support_ = std::make_unique<support::SupportMap>(
-          world_, frame, support::ColumnWindow{slab_.originColumn, slab_.originColumn + slab_.columns, slab_.originRow,
-                                               slab_.originRow + slab_.rows});
+          frame, support::ColumnWindow{slab_.originColumn, slab_.originColumn + slab_.columns, slab_.originRow,
+                                       slab_.originRow + slab_.rows});
+      addSupportGeometry();
       supportSlot_ = static_cast<std::uint8_t>(world_.printer.slotOf(*world_.printer.supportMaterialId));
       ledger_.add(support_->bytes());
     }
@@ -155,6 +166,7 @@ class Renderer {
       std::erase_if(working, [&](const ActiveObject& a) { return a.object->bounds.layerHi <= layer; });
       std::sort(working.begin(), working.end(), [](const auto& a, const auto& b) { return a.ownerId < b.ownerId; });
       for (auto& a : working) a.sweep(layer, slabLast);
+      trackDisplacedBytes(working);
 
       processSlab(working);
       if (options_.cancel) options_.cancel->throwIfCancelled();
@@ -173,6 +185,7 @@ class Renderer {
     quality_.finish();
     stats.ditherQuality = quality_.toJson();
     stats.wallSeconds = seconds(start);
+    for (const LayerScratch& s : scratch_) stats.openRows += s.openRows;
     stats.peakEngineBytes = ledger_.peak();
     stats.peakResidentBytes = peakResidentBytes();
     sink_.finish(stats);
@@ -184,6 +197,40 @@ class Renderer {
 
   static double seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
+  }
+
+  // Rasterizes what will be printed into the support map: the displaced
+  // micro triangles of displaced objects, the mesh of every other.
+  void addSupportGeometry() {
+    std::vector<bool> displaced(world_.objects.size(), false);
+    for (const auto& o : objects_)
+      if (o.displaced) {
+        displaced[o.objectIndex] = true;
+        o.displaced->forEachTriangle([&](DisplacedSurface::TriangleBatch batch) { support_->addTriangles(batch); });
+      }
+    constexpr std::size_t kBatch = std::size_t(1) << 16;
+    std::vector<std::array<glm::dvec3, 3>> batch;
+    for (std::size_t i = 0; i < world_.objects.size(); ++i) {
+      if (displaced[i]) continue;
+      const auto& mesh = *world_.shapes[world_.objects[i].shape].mesh;
+      const std::vector<glm::dvec3> moved = world_.placedPositions(world_.objects[i]);
+      for (std::size_t first = 0; first < mesh.triangles.size(); first += kBatch) {
+        batch.clear();
+        for (std::size_t t = first; t < std::min(first + kBatch, mesh.triangles.size()); ++t)
+          batch.push_back({moved[mesh.triangles[t][0]], moved[mesh.triangles[t][1]], moved[mesh.triangles[t][2]]});
+        support_->addTriangles(batch);
+      }
+    }
+  }
+
+  // The displaced surfaces' caches change size slab by slab.
+  void trackDisplacedBytes(const std::vector<ActiveObject>& working) {
+    std::size_t bytes = 0;
+    for (const auto& a : working)
+      if (a.object->displaced) bytes += a.object->displaced->bytes();
+    ledger_.add(bytes);
+    ledger_.release(displacedBytes_);
+    displacedBytes_ = bytes;
   }
 
   // Voxelizes the slab's layers in parallel, then runs the volume stages
@@ -228,7 +275,7 @@ class Renderer {
       if (window.layer < a.object->bounds.layerLo || window.layer >= a.object->bounds.layerHi) continue;
       s.crossings.clear();
       s.runs.clear();
-      voxel::collectCrossings(a.object->triangles, a.triangles, window, s.crossings);
+      voxel::collectCrossings(*a.source, a.triangles, window, s.crossings);
       voxel::crossingsToRuns(s.crossings, window, s.runs, s.openRows);
       // Priority: claim only voxels no earlier (higher-priority) object owns.
       for (const voxel::Run& r : s.runs) {
@@ -259,6 +306,7 @@ class Renderer {
   dither::DitherQuality quality_;
   std::unique_ptr<support::SupportMap> support_;
   std::uint8_t supportSlot_ = 0;
+  std::size_t displacedBytes_ = 0;
   MixtureGrid mixtures_;
   std::vector<std::uint8_t> slots_;
   tbb::enumerable_thread_specific<LayerScratch> scratch_;

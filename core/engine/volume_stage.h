@@ -7,6 +7,7 @@
 
 #include "core/engine/mixture.h"
 #include "core/engine/slab.h"
+#include "core/tessellate/surface_phase.h"
 
 namespace openfab::engine {
 
@@ -26,6 +27,9 @@ class VolumeStage {
   // Memory the stage holds for the whole render (kernel buffers, nearest-
   // surface structures), for the engine's memory ledger.
   virtual std::size_t bytes() const { return 0; }
+  // The object's surface phase when its fablet displaces the surface: one
+  // binding gives the engine both of a fablet's phases.
+  virtual tessellate::SurfacePhase* surfacePhase() { return nullptr; }
 };
 
 // Every voxel gets one material.

@@ -3,6 +3,8 @@
 # nearest-surface queries and surface attributes they read.
 add_library(openfab_fablet STATIC
   kernel.cpp
+  surface_records.cpp
+  fablet_surface_phase.cpp
   texture_binding.cpp
   nearest_surface.cpp
   nearest_cells.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/fablet/fablet_surface_phase.h"
 #include "core/fablet/fablet_volume_stage.h"
 #include "core/fablet/texture_binding.h"
 #include "core/material/standard_stages.h"
@@ -97,25 +98,43 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
       static_cast<std::size_t>(std::clamp<double>(boxVoxels, 1024, double(options_.voxelsPerDispatch)));
 
   const auto gpu = device();
+  auto frames = std::make_shared<const tessellate::SurfaceFrames>(mesh, placedMm);
   const bool usesDistance = r.at("uses_distance").get<bool>();
   const bool usesNearest = r.at("uses_nearest").get<bool>();
+  auto surfaceKernel = [&](std::size_t elements) {
+    return std::make_unique<Kernel>(gpu, *fablet, "surface", elements, uniforms, textures.texels);
+  };
   std::shared_ptr<const NearestSurface> surface;
   std::shared_ptr<const NearestAttributes> attributes;
   if (usesDistance || usesNearest) {
-    std::vector<glm::vec3> placed(placedMm.begin(), placedMm.end());
     if (usesNearest) {
-      std::unique_ptr<Kernel> surfaceKernel;
-      if (fablet->surface)
-        surfaceKernel = std::make_unique<Kernel>(gpu, *fablet, "surface",
-                                                 std::min(options_.voxelsPerDispatch, 4 * mesh.triangles.size()),
-                                                 uniforms, textures.texels);
-      attributes = std::make_shared<const NearestAttributes>(*fablet, mesh, placed, surfaceKernel.get(), where);
+      std::unique_ptr<Kernel> kernel;
+      if (fablet->surface) kernel = surfaceKernel(std::min(options_.voxelsPerDispatch, 4 * mesh.triangles.size()));
+      attributes = std::make_shared<const NearestAttributes>(*fablet, *frames, kernel.get(), where);
     }
-    surface = std::make_shared<const NearestSurface>(std::move(placed), mesh.triangles);
+    surface = std::make_shared<const NearestSurface>(std::vector<glm::vec3>(placedMm.begin(), placedMm.end()),
+                                                     mesh.triangles);
+  }
+  std::unique_ptr<FabletSurfacePhase> displacement;
+  if (fablet->surface) {
+    // Interval bounds run once per base triangle; micro vertices run as
+    // quads, a fixed number per dispatch.
+    std::unique_ptr<Kernel> interval;
+    if (fablet->intervalSurface)
+      interval = std::make_unique<Kernel>(gpu, *fablet, "interval_surface",
+                                          std::clamp<std::size_t>(mesh.triangles.size(), 1, std::size_t(1) << 16),
+                                          uniforms, textures.texels);
+    // Half the smallest voxel side: the tessellator's stitching strips stay
+    // within twice its target, so no micropolygon edge exceeds the voxel.
+    const double microEdge = 0.5 * std::min({frame.voxelSizeMm[0], frame.voxelSizeMm[1], frame.voxelSizeMm[2]});
+    displacement = std::make_unique<FabletSurfacePhase>(frames, *fablet, surfaceKernel(std::size_t(1) << 16),
+                                                        std::move(interval), microEdge,
+                                                        object.fablet->displacementBoundMm, where);
   }
   auto volume = std::make_unique<Kernel>(gpu, *fablet, "volume", capacity, uniforms, textures.texels);
   return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(),
-                                             usesDistance, std::move(surface), std::move(attributes), frame);
+                                             usesDistance, std::move(surface), std::move(attributes),
+                                             std::move(displacement), frame);
 }
 
 }  // namespace openfab::fablet

@@ -11,14 +11,15 @@ namespace openfab::fablet {
 
 FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance,
                                      std::shared_ptr<const NearestSurface> surface,
-                                     std::shared_ptr<const NearestAttributes> attributes, const voxel::VoxelFrame& frame)
+                                     std::shared_ptr<const NearestAttributes> attributes,
+                                     std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame)
     : kernel_(std::move(volume)), capacity_(mixtureCapacity), usesDistance_(usesDistance), surface_(std::move(surface)),
-      attributes_(std::move(attributes)), frame_(frame) {
+      attributes_(std::move(attributes)), displacement_(std::move(displacement)), frame_(frame) {
   if (surface_) cells_ = std::make_unique<NearestCells>(*surface_, frame_);
 }
 
 std::size_t FabletVolumeStage::bytes() const {
-  return kernel_->bytes() + (surface_ ? surface_->bytes() : 0);
+  return kernel_->bytes() + (surface_ ? surface_->bytes() : 0) + (displacement_ ? displacement_->bytes() : 0);
 }
 
 void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) {

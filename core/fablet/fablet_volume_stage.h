@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "core/engine/volume_stage.h"
+#include "core/fablet/fablet_surface_phase.h"
 #include "core/fablet/kernel.h"
 #include "core/fablet/nearest_attributes.h"
 #include "core/fablet/nearest_cells.h"
@@ -29,15 +30,17 @@ class FabletVolumeStage final : public engine::VolumeStage {
  public:
   // `surface` and `attributes` may be null when the fablet reads neither
   // distance() nor @nearest varyings.
+  // `displacement` is the fablet's surface phase when it has @Surface.
   FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance,
                     std::shared_ptr<const NearestSurface> surface, std::shared_ptr<const NearestAttributes> attributes,
-                    const voxel::VoxelFrame& frame);
+                    std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame);
 
   int maxMaterials() const override { return capacity_; }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override;
   // Kernel buffers and the nearest-surface BVH; the cell cache adds about
   // two cell layers over the object's footprint while streaming.
   std::size_t bytes() const override;
+  tessellate::SurfacePhase* surfacePhase() override { return displacement_.get(); }
 
  private:
   struct Piece {
@@ -55,6 +58,7 @@ class FabletVolumeStage final : public engine::VolumeStage {
   std::shared_ptr<const NearestSurface> surface_;
   std::shared_ptr<const NearestAttributes> attributes_;
   std::unique_ptr<NearestCells> cells_;  // when surface_ is set
+  std::unique_ptr<FabletSurfacePhase> displacement_;
   voxel::VoxelFrame frame_;
 };
 

@@ -9,9 +9,10 @@ namespace openfab::fablet {
 
 Kernel::Kernel(std::shared_ptr<gpu::Device> device, const openfl::CompiledFablet& fablet, const std::string& phase,
                std::size_t elementCapacity, std::span<const std::uint8_t> uniforms, std::span<const std::uint32_t> texels)
-    : device_(std::move(device)), fablet_(fablet.name), phase_(phase == "volume" ? "@Volume" : "@Surface"),
+    : device_(std::move(device)), fablet_(fablet.name),
+      phase_(phase == "volume" ? "@Volume" : phase == "surface" ? "@Surface" : "@Surface (interval variant)"),
       loopLimit_(fablet.reflection.at("loop_limit").at("default").get<std::uint32_t>()), capacity_(elementCapacity) {
-  const auto& module = phase == "volume" ? fablet.volume : fablet.surface;
+  const auto& module = phase == "volume" ? fablet.volume : phase == "surface" ? fablet.surface : fablet.intervalSurface;
   if (!module) throw std::logic_error("fablet " + fablet.name + " has no " + phase_ + " kernel");
   const nlohmann::json& stage = fablet.reflection.at(phase);
   gpu::PipelineDescription description;

@@ -19,8 +19,8 @@ namespace openfab::fablet {
 
 class Kernel {
  public:
-  // `phase` is openfl::Phase's module name in reflection ("surface" or
-  // "volume"); `uniforms` the packed uniform buffer, `texels` the texture
+  // `phase` is the module's name in reflection ("surface", "volume" or
+  // "interval_surface"); `uniforms` the packed uniform buffer, `texels` the texture
   // buffer.
   Kernel(std::shared_ptr<gpu::Device> device, const openfl::CompiledFablet& fablet, const std::string& phase,
          std::size_t elementCapacity, std::span<const std::uint8_t> uniforms, std::span<const std::uint32_t> texels);

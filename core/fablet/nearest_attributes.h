@@ -6,9 +6,8 @@
 // Surface outputs come from running the @Surface kernel on every triangle
 // corner, with the triangle as a 2x2 quad (its three corners plus the
 // fourth corner of the parallelogram they span), so texture filter widths
-// follow the triangle's size. The kernel's displacement is not applied yet:
-// that needs micropolygons (the geometry stages); until then a fablet's
-// surface outputs are those of the undisplaced mesh.
+// follow the triangle's size. They are read on the base (undisplaced)
+// surface; docs/fablet-runtime.md says why.
 //
 // Values are kept per corner and interpolated at the nearest point with its
 // barycentric weights; integer varyings (face tags) take the value of the
@@ -22,17 +21,17 @@
 
 #include "core/fablet/kernel.h"
 #include "core/fablet/nearest_surface.h"
-#include "core/geometry/triangle_mesh.h"
+#include "core/fablet/surface_records.h"
+#include "core/tessellate/surface_frames.h"
 
 namespace openfab::fablet {
 
 class NearestAttributes {
  public:
-  // `positions` are the mesh's vertices placed in printer millimetres;
   // `surface` is the @Surface kernel when the fablet has one. Errors name
   // `where` (the object).
-  NearestAttributes(const openfl::CompiledFablet& fablet, const geometry::TriangleMesh& mesh,
-                    const std::vector<glm::vec3>& positions, Kernel* surface, const std::string& where);
+  NearestAttributes(const openfl::CompiledFablet& fablet, const tessellate::SurfaceFrames& frames, Kernel* surface,
+                    const std::string& where);
 
   // Writes every @nearest varying of one voxel's nearest record.
   void write(const NearestPoint& hit, std::uint32_t* record) const;
@@ -46,12 +45,5 @@ class NearestAttributes {
   };
   std::vector<Varying> varyings_;
 };
-
-// Words and kind of an OpenFL varying type ("float2", "int", "bool").
-struct VaryingType {
-  int components = 1;
-  bool integer = false;
-};
-VaryingType varyingType(const std::string& type);
 
 }  // namespace openfab::fablet

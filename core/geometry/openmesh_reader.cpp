@@ -6,6 +6,7 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <bit>
+#include <cctype>
 
 #include "core/common/error.h"
 #include "core/geometry/mesh_reader.h"
@@ -43,7 +44,13 @@ TriangleMesh readWithOpenMesh(const std::filesystem::path& path) {
     const auto& p = poly.point(v);
     mesh.positions.emplace_back(p[0], p[1], p[2]);
   }
-  const bool faceUv = options.face_has_texcoord(), vertexUv = options.vertex_has_texcoord();
+  // STL has no texture coordinates, whatever the options say afterwards
+  // (OpenMesh leaves the requested flags set and the values unfilled).
+  std::string ext = path.extension().string();
+  for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  const bool canHaveUv = ext != ".stl";
+  const bool faceUv = canHaveUv && options.face_has_texcoord();
+  const bool vertexUv = canHaveUv && !faceUv && options.vertex_has_texcoord();
   CornerAttribute uv{"uv", 2, false, {}};
   mesh.triangles.reserve(poly.n_faces());
   for (auto f : poly.faces()) {

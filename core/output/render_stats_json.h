@@ -13,7 +13,8 @@ inline nlohmann::json toJson(const RenderStats& stats) {
           {"first_slice_seconds", stats.firstSliceSeconds},
           {"peak_engine_bytes", stats.peakEngineBytes},
           {"peak_resident_bytes", stats.peakResidentBytes},
-          {"threads", stats.threads}};
+          {"threads", stats.threads},
+          {"open_rows", stats.openRows}};
 }
 
 }  // namespace openfab::output

@@ -46,6 +46,9 @@ struct RenderStats {
   std::size_t peakEngineBytes = 0;    // engine's own accounting
   std::size_t peakResidentBytes = 0;  // process VmHWM
   int threads = 0;
+  // Voxel rows that crossed a surface an odd number of times: each is a
+  // hole in a mesh (or a crack in a displaced surface) and stays empty.
+  std::int64_t openRows = 0;
   // Dither quality report (per material target vs achieved fraction and
   // local error over 8x8 and 8x8x8 windows); null when not computed.
   nlohmann::json ditherQuality;

@@ -24,39 +24,35 @@ inline i128 floorDiv(i128 a, i128 d) {
   return (a % d != 0 && a < 0) ? q - 1 : q;
 }
 
-std::vector<TopTriangle> snapTriangles(const world::FabWorld& world, const voxel::VoxelFrame& frame, double dilationMm) {
+std::vector<TopTriangle> snapTriangles(std::span<const std::array<glm::dvec3, 3>> in, const voxel::VoxelFrame& frame) {
   std::vector<TopTriangle> out;
-  for (const auto& o : world.objects) {
-    const auto& mesh = *world.shapes[o.shape].mesh;
-    const std::vector<glm::dvec3> moved = world.placedPositions(o);
-    for (const auto& t : mesh.triangles) {
-      TopTriangle s;
-      for (int k = 0; k < 3; ++k) {
-        s.x[k] = frame.toFixed(moved[t[k]].x, 0);
-        s.y[k] = frame.toFixed(moved[t[k]].y, 1);
-        // Raising the surface by the displacement bound dilates the solid
-        // upwards, which is all the depth map needs.
-        s.z[k] = frame.toFixed(moved[t[k]].z + dilationMm, 2);
-      }
-      const i64 area2 = edge(s.x[0], s.y[0], s.x[1], s.y[1], s.x[2], s.y[2]);
-      if (area2 == 0) continue;  // vertical: seen edge-on from above
-      if (area2 < 0) {
-        std::swap(s.x[1], s.x[2]);
-        std::swap(s.y[1], s.y[2]);
-        std::swap(s.z[1], s.z[2]);
-      }
-      out.push_back(s);
+  out.reserve(in.size());
+  for (const auto& t : in) {
+    TopTriangle s;
+    for (int k = 0; k < 3; ++k) {
+      s.x[k] = frame.toFixed(t[k].x, 0);
+      s.y[k] = frame.toFixed(t[k].y, 1);
+      s.z[k] = frame.toFixed(t[k].z, 2);
     }
+    const i64 area2 = edge(s.x[0], s.y[0], s.x[1], s.y[1], s.x[2], s.y[2]);
+    if (area2 == 0) continue;  // vertical: seen edge-on from above
+    if (area2 < 0) {
+      std::swap(s.x[1], s.x[2]);
+      std::swap(s.y[1], s.y[2]);
+      std::swap(s.z[1], s.z[2]);
+    }
+    out.push_back(s);
   }
   return out;
 }
 
 }  // namespace
 
-SupportMap::SupportMap(const world::FabWorld& world, const voxel::VoxelFrame& frame, const ColumnWindow& window,
-                       double dilationMm)
-    : window_(window), top_(std::size_t(window.width()) * window.height(), -1) {
-  const auto triangles = snapTriangles(world, frame, dilationMm);
+SupportMap::SupportMap(const voxel::VoxelFrame& frame, const ColumnWindow& window)
+    : frame_(frame), window_(window), top_(std::size_t(window.width()) * window.height(), -1) {}
+
+void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
+  const auto triangles = snapTriangles(in, frame_);
   // Bands of rows in parallel: each band owns its rows of the map, so no
   // two tasks write the same column and the result is deterministic.
   constexpr int kBand = 32;

@@ -3,12 +3,14 @@
 // streaming, an orthographic fixed-point rasterization along the build axis
 // records for every voxel column the highest layer that holds material.
 // During output, an empty voxel below that layer becomes support material.
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
 #include "core/voxel/voxel_frame.h"
-#include "core/world/fab_world.h"
 
 namespace openfab::support {
 
@@ -21,10 +23,13 @@ struct ColumnWindow {
 
 class SupportMap {
  public:
-  // Rasterizes every object of the world. `dilationMm` grows each object's
-  // top surface by its displacement bound (0 for undisplaced geometry).
-  SupportMap(const world::FabWorld& world, const voxel::VoxelFrame& frame, const ColumnWindow& window,
-             double dilationMm = 0.0);
+  SupportMap(const voxel::VoxelFrame& frame, const ColumnWindow& window);
+
+  // Rasterizes triangles (printer mm) into the map. Surfaces come in
+  // batches: a displaced surface's micro triangles are made, added and
+  // dropped a batch at a time, so the map is exact for the geometry that
+  // is printed without holding all of it.
+  void addTriangles(std::span<const std::array<glm::dvec3, 3>> triangles);
 
   const ColumnWindow& window() const { return window_; }
   // Highest populated layer of local column (x, y), or -1 for none.
@@ -37,6 +42,7 @@ class SupportMap {
   std::int64_t fillLayer(std::int32_t layer, std::span<std::uint8_t> slots, std::uint8_t supportSlot) const;
 
  private:
+  voxel::VoxelFrame frame_;
   ColumnWindow window_;
   std::vector<std::int32_t> top_;
 };

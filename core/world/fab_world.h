@@ -40,6 +40,9 @@ struct Shape {
 struct FabletBinding {
   std::filesystem::path path;
   nlohmann::json uniforms = nlohmann::json::object();
+  // The user's bound on the surface phase's displacement (mm); the engine
+  // takes the smaller of it and the bound it infers (thesis §6.1).
+  std::optional<double> displacementBoundMm;
 };
 
 // An object graded between two printer materials by a material property

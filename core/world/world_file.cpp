@@ -137,13 +137,19 @@ void parseObject(const nlohmann::json& v, std::size_t index, const std::string& 
   }
   if (f.has("fablet")) {
     JsonFields fb(f.at("fablet"), f.where() + " fablet");
-    fb.allowOnly({"file", "uniforms"});
+    fb.allowOnly({"file", "uniforms", "displacement_bound"});
     FabletBinding binding;
     binding.path = resolve(std::filesystem::path(file).parent_path(), fb.string("file"));
     if (!std::filesystem::is_regular_file(binding.path)) fb.fail("file", "fablet not found: " + binding.path.string());
     if (fb.has("uniforms")) {
       if (!fb.at("uniforms").is_object()) fb.fail("uniforms", "expected an object of name: value");
       binding.uniforms = fb.at("uniforms");
+    }
+    if (fb.has("displacement_bound")) {
+      const double bound = fb.number("displacement_bound");
+      if (!(bound >= 0) || !std::isfinite(bound))
+        fb.fail("displacement_bound", "must be a length in mm, 0 or more");
+      binding.displacementBoundMm = bound;
     }
     o.fablet = binding;
   }
@@ -273,7 +279,10 @@ nlohmann::json toJson(const FabWorld& world, const std::filesystem::path& relati
     obj["transform"] = {{"matrix", m}};
     if (o.materialId) obj["material"] = *o.materialId;
     if (!o.fileMaterialMap.empty()) obj["material_map"] = o.fileMaterialMap;
-    if (o.fablet) obj["fablet"] = {{"file", rel(o.fablet->path)}, {"uniforms", o.fablet->uniforms}};
+    if (o.fablet) {
+      obj["fablet"] = {{"file", rel(o.fablet->path)}, {"uniforms", o.fablet->uniforms}};
+      if (o.fablet->displacementBoundMm) obj["fablet"]["displacement_bound"] = *o.fablet->displacementBoundMm;
+    }
     if (o.graded)
       obj["graded"] = {{"soft", o.graded->softMaterialId}, {"hard", o.graded->hardMaterialId}, {"field", o.graded->field}};
     j["objects"].push_back(obj);

@@ -35,7 +35,8 @@ world::FabWorld postcardWorld() {
   world::Object o;
   o.name = "postcard";
   o.shape = w.addShape("card", std::move(card));
-  o.transform = world::composeTransform(glm::dvec3(1), glm::dvec3(0), {5, 5, 0});
+  // 1 mm above the plate: the back face's relief grows downwards.
+  o.transform = world::composeTransform(glm::dvec3(1), glm::dvec3(0), {5, 5, 1});
   o.fablet = world::FabletBinding{
       kSamples + "/fablets/MagicPostcard.ofl",
       {{"border", {0.05, 0.05}}, {"textureDepth", 0.3}, {"maxThickness", 1.0}, {"fg", "spot"}, {"bg", "spot"},
@@ -44,28 +45,35 @@ world::FabWorld postcardWorld() {
   return w;
 }
 
+// The postcard's texture uniform `name` as the C++ reference samples it.
+struct ReferenceTexture {
+  BoundTextures bound;
+  gpu::reference::Texture texture;
+};
+ReferenceTexture referenceTexture(const world::FabWorld& w, const std::string& name) {
+  nlohmann::json values = w.objects[0].fablet->uniforms;
+  nlohmann::json reflection = {{"uniforms", {{{"name", name}, {"kind", "texture2d"}, {"offset", 0}}}}};
+  ReferenceTexture r{bindTextures(reflection, values, w, "test"), {}};
+  const auto& d = r.bound.descriptors[0].second;
+  r.texture = {r.bound.texels, d[0], d[1], d[2], 1, d[3], gpu::reference::Wrap::Clamp};
+  return r;
+}
+
 TEST(FabletRender, MagicPostcardFrontFaceCarriesTheForegroundToTextureDepth) {
   const world::FabWorld w = postcardWorld();
-  engine::RenderOptions options;
-  options.dither = "threshold";
-  options.support = false;
-  options.stages = runtime()->stageFactory();
-  testing::MemorySink sink;
-  engine::render(w, options, sink);
-  ASSERT_EQ(sink.layers().size(), 20u);
+  const test::Rendered r = test::renderThreshold(w);
+  const testing::MemorySink& sink = *r.sink;
+  ASSERT_EQ(sink.layers().size(), 30u);
 
   // The expected front: white = L, black = 1 - L with L the red channel of
   // the image at the voxel's uv; threshold dithering makes it black where L < 0.5.
-  nlohmann::json values = w.objects[0].fablet->uniforms;
-  nlohmann::json reflection = {{"uniforms", {{{"name", "fg"}, {"kind", "texture2d"}, {"offset", 0}}}}};
-  const BoundTextures fg = bindTextures(reflection, values, w, "test");
-  const auto& d = fg.descriptors[0].second;
-  const gpu::reference::Texture texture{fg.texels, d[0], d[1], d[2], 1, d[3], gpu::reference::Wrap::Clamp};
+  const ReferenceTexture fg = referenceTexture(w, "fg");
+  const gpu::reference::Texture& texture = fg.texture;
 
   const double voxel = 25.4 / 100;
   int front = 0, agree = 0, blackBelow = 0;
   for (const auto& [layer, slots] : sink.layers()) {
-    const double depth = 2.0 - (layer + 0.5) * 0.1;
+    const double depth = 3.0 - (layer + 0.5) * 0.1;
     for (int j = 0; j < sink.info().height; ++j)
       for (int i = 0; i < sink.info().width; ++i) {
         const int slot = sink.at(i + sink.info().originVoxel[0], j + sink.info().originVoxel[1], layer);
@@ -87,19 +95,55 @@ TEST(FabletRender, MagicPostcardFrontFaceCarriesTheForegroundToTextureDepth) {
   EXPECT_GT(sink.count(2), 600);  // the spot texture's black patches (about 8 % of the front)
 }
 
+TEST(FabletRender, MagicPostcardBackFaceReliefFollowsTheBackground) {
+  // The thesis's postcard thickens its back face by sqrt(1 - L) * maxThickness
+  // (L: the background image) and by maxThickness in the border: the card's
+  // thickness column by column is the image, printed as relief.
+  const world::FabWorld w = postcardWorld();
+  const test::Rendered r = test::renderThreshold(w);
+  const testing::MemorySink& sink = *r.sink;
+  EXPECT_EQ(r.stats.openRows, 0);  // the displaced surface is closed
+  const ReferenceTexture bg = referenceTexture(w, "bg");
+  const gpu::reference::Texture& texture = bg.texture;
+
+  const double voxel = 25.4 / 100;
+  int border = 0, borderFull = 0, inner = 0, innerClose = 0;
+  for (int j = 0; j < sink.info().height; ++j)
+    for (int i = 0; i < sink.info().width; ++i) {
+      const int col = i + sink.info().originVoxel[0], row = j + sink.info().originVoxel[1];
+      const double x = (col + 0.5) * voxel - 5, y = (row + 0.5) * voxel - 5;
+      if (std::min({x, y, 20 - x, 20 - y}) < 0.3) continue;  // the sides' own ramp
+      int filled = 0;
+      for (const auto& [layer, slots] : sink.layers()) filled += sink.at(col, row, layer) != 0;
+      const double thickness = filled * 0.1;
+      const double u = x / 20, v = y / 20;
+      if (u < 0.04 || u > 0.96 || v < 0.04 || v > 0.96) {
+        ++border;
+        borderFull += std::abs(thickness - 3.0) <= 0.1;
+      } else if (u > 0.06 && u < 0.94 && v > 0.06 && v < 0.94) {
+        const float L = gpu::reference::textureBilinear(texture, glm::vec2(u, v), 0).r;
+        ++inner;
+        innerClose += std::abs(thickness - (2.0 + std::sqrt(1.0 - L))) <= 0.25;
+      }
+    }
+  EXPECT_GT(border, 500);
+  EXPECT_EQ(borderFull, border);
+  EXPECT_GT(inner, 60 * 60);
+  // Filtering: the kernel samples the mip level of a micropolygon's
+  // footprint, the reference the full-resolution image.
+  EXPECT_GE(innerClose, inner * 0.95) << innerClose << " of " << inner;
+}
+
 TEST(FabletRender, NearestQueriesGiveTheSameBytesOnOneAndTwoThreads) {
   const world::FabWorld w = postcardWorld();
   EXPECT_EQ(test::render(w, 1, "floyd-steinberg")->layers(), test::render(w, 2, "floyd-steinberg")->layers());
 }
 
 TEST(FabletRender, NearestUvOnTheSpotMeshMatchesBruteForce) {
-  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_render";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / "uv.ofl";
   // The nearest u comes back as material a's share.
-  std::ofstream(path) << "fablet Uv { @uniform { Material a; Material b; }\n"
+  const auto path = test::writeFablet("uv.ofl", "fablet Uv { @uniform { Material a; Material b; }\n"
                          "@Volume(@varying { VolumeAttributes attr, @nearest float2 uv }) {\n"
-                         "  MaterialComposition mc; mc.Set(a, uv.x); mc.Set(b, 1.0 - uv.x); return mc; } }\n";
+                         "  MaterialComposition mc; mc.Set(a, uv.x); mc.Set(b, 1.0 - uv.x); return mc; } }\n");
   world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
   world::Object o;
   o.name = "spot";

@@ -106,10 +106,7 @@ TEST(FabletStage, BindingErrorsNameTheObjectAndTheUniform) {
 }
 
 TEST(FabletStage, CompileErrorsNameTheFabletFileAndLine) {
-  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_stage";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / "broken.ofl";
-  std::ofstream(path) << "fablet Broken {\n  @Volume(@varying { VolumeAttributes attr }) {\n    return nope;\n  }\n}\n";
+  const auto path = test::writeFablet("broken.ofl", "fablet Broken {\n  @Volume(@varying { VolumeAttributes attr }) {\n    return nope;\n  }\n}\n");
   world::FabWorld w = marbleWorld({});
   w.objects[0].fablet->path = path;
   const std::string e = errorOf(w);
@@ -118,24 +115,18 @@ TEST(FabletStage, CompileErrorsNameTheFabletFileAndLine) {
 }
 
 TEST(FabletStage, SurfaceOnlyFabletCannotFillVoxels) {
-  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_stage";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / "surface_only.ofl";
-  std::ofstream(path) << "fablet Bump {\n  @Surface(@varying { SurfaceAttributes attr }) { return attr.n * 0.1; }\n}\n";
+  const auto path = test::writeFablet("surface_only.ofl", "fablet Bump {\n  @Surface(@varying { SurfaceAttributes attr }) { return attr.n * 0.1; }\n}\n");
   world::FabWorld w = marbleWorld({});
   w.objects[0].fablet->path = path;
   EXPECT_NE(errorOf(w).find("has no @Volume phase"), std::string::npos) << errorOf(w);
 }
 
 TEST(FabletStage, RunawayLoopInARenderIsReportedNamingTheFablet) {
-  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_stage";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / "spin.ofl";
-  std::ofstream(path) << "fablet Spin { @uniform { Material m; }\n"
+  const auto path = test::writeFablet("spin.ofl", "fablet Spin { @uniform { Material m; }\n"
                          "@Volume(@varying { VolumeAttributes attr }) {\n"
                          "  float x = attr.voxelCenter.x;\n"
                          "  while (x > -1.0) { x += 1.0; }\n"
-                         "  MaterialComposition mc; mc.Set(m, 1); return mc; } }\n";
+                         "  MaterialComposition mc; mc.Set(m, 1); return mc; } }\n");
   world::FabWorld w = marbleWorld({{"m", "a"}});
   w.objects[0].fablet->path = path;
   engine::RenderOptions options;

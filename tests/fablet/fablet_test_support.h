@@ -2,6 +2,8 @@
 // Shared by the fablet runtime tests: a runtime on the test device, and a
 // whole render kept in memory.
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <vector>
@@ -32,6 +34,29 @@ inline std::unique_ptr<testing::MemorySink> render(const world::FabWorld& world,
   auto sink = std::make_unique<testing::MemorySink>();
   engine::render(world, options, *sink);
   return sink;
+}
+
+// A render with threshold dithering and no support, and its statistics.
+struct Rendered {
+  std::unique_ptr<testing::MemorySink> sink;
+  output::RenderStats stats;
+};
+inline Rendered renderThreshold(const world::FabWorld& world) {
+  engine::RenderOptions options;
+  options.dither = "threshold";
+  options.support = false;
+  options.stages = runtime()->stageFactory();
+  Rendered r{std::make_unique<testing::MemorySink>(), {}};
+  r.stats = engine::render(world, options, *r.sink);
+  return r;
+}
+
+// Writes a fablet written by a test to the temporary folder.
+inline std::filesystem::path writeFablet(const std::string& file, const std::string& source) {
+  const auto dir = std::filesystem::temp_directory_path() / "openfab_fablet_tests";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / file) << source;
+  return dir / file;
 }
 
 }  // namespace openfab::fablet::test

@@ -1,0 +1,174 @@
+#include "core/engine/displaced_surface.h"
+
+#include <algorithm>
+#include <atomic>
+#include <numeric>
+
+#include <glm/geometric.hpp>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "core/tessellate/patches.h"
+
+namespace openfab::engine {
+namespace {
+
+// Patches are cut no longer than this many micropolygons along an edge: a
+// few hundred micro triangles per cache entry, and a patch's height a
+// small part of a slab.
+constexpr double kPatchMicroEdges = 32.0;
+
+}  // namespace
+
+DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
+                                   std::size_t cacheBytes)
+    : phase_(phase), frame_(frame), cacheBytes_(cacheBytes), bound_(phase.bound()),
+      patchEdge_(kPatchMicroEdges * phase.microEdge()) {
+  const tessellate::SurfaceFrames& frames = phase.frames();
+  const std::size_t T = frames.triangleCount();
+  firstLayer_.resize(T);
+  for (std::uint32_t t = 0; t < T; ++t) {
+    geometry::Box3 b;
+    for (int c = 0; c < 3; ++c) b.extend(frames.corner(t, c));
+    firstLayer_[t] = reachableLayers(b.lo, b.hi).first;
+  }
+  forEachTriangle([&](TriangleBatch batch) {
+    for (const auto& tri : batch)
+      for (const auto& p : tri) box_.extend(p);
+  });
+  order_.resize(T);
+  std::iota(order_.begin(), order_.end(), 0u);
+  std::stable_sort(order_.begin(), order_.end(), [&](auto a, auto b) { return firstLayer_[a] < firstLayer_[b]; });
+}
+
+std::pair<int, int> DisplacedSurface::reachableLayers(const glm::dvec3& lo, const glm::dvec3& hi) const {
+  // One fixed-point unit of slack covers the snapping of micro vertices.
+  const std::int64_t zLo = frame_.toFixed(lo.z - bound_, 2) - 1, zHi = frame_.toFixed(hi.z + bound_, 2) + 1;
+  return {static_cast<int>(voxel::firstCentreAtOrAbove(zLo)), static_cast<int>(voxel::lastCentreAtOrBelow(zHi))};
+}
+
+void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patches,
+                                       std::vector<std::vector<std::array<glm::dvec3, 3>>>& out) const {
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  std::vector<tessellate::MicroPatch> micro(patches.size());
+  tbb::enumerable_thread_specific<tessellate::MicroTriangulation> scratch;
+  tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
+    tessellate::tessellatePatch(frames, patches[k], phase_.microEdge(), scratch.local(), micro[k]);
+  });
+  std::vector<std::size_t> offset(patches.size() + 1, 0);
+  for (std::size_t k = 0; k < patches.size(); ++k) offset[k + 1] = offset[k] + micro[k].points.size();
+  std::vector<tessellate::SurfacePoint> points(offset.back());
+  for (std::size_t k = 0; k < patches.size(); ++k)
+    std::copy(micro[k].points.begin(), micro[k].points.end(), points.begin() + offset[k]);
+
+  std::vector<glm::dvec3> moved(points.size());
+  phase_.displace(points, moved);
+  std::atomic<std::int64_t> clamped{0};
+  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
+    glm::dvec3 d = moved[i];
+    const double length = glm::length(d);
+    if (length > bound_) {
+      // Longer than the bound: the streaming (object bounds, working sets,
+      // the support map) assumed the bound, so the surface is held to it.
+      d *= bound_ / length;
+      clamped.fetch_add(1, std::memory_order_relaxed);
+    }
+    moved[i] = frames.position(points[i]) + d;
+  });
+  clamped_ += clamped.load();
+
+  out.resize(patches.size());
+  tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
+    out[k].clear();
+    out[k].reserve(micro[k].triangles.size());
+    for (const auto& tri : micro[k].triangles)
+      out[k].push_back({moved[offset[k] + tri[0]], moved[offset[k] + tri[1]], moved[offset[k] + tri[2]]});
+  });
+}
+
+const std::vector<voxel::FixedTriangle>& DisplacedSurface::trianglesFor(int first, int last) {
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  std::vector<tessellate::Patch> patches;
+  while (next_ < order_.size() && firstLayer_[order_[next_]] <= last) {
+    const std::uint32_t t = order_[next_++];
+    patches.clear();
+    tessellate::splitTriangle(frames, t, patchEdge_, patches);
+    for (const tessellate::Patch& p : patches) {
+      geometry::Box3 b;
+      for (const auto& c : p.corners) b.extend(tessellate::cornerPosition(frames, t, c));
+      const auto [lo, hi] = reachableLayers(b.lo, b.hi);
+      if (hi < first) continue;  // the stream is already past it
+      active_.push_back({p, lo, hi, admissions_++, false, {}});
+    }
+  }
+  std::erase_if(active_, [&](const ActivePatch& a) {
+    if (a.lastLayer >= first) return false;
+    cachedBytes_ -= a.triangles.capacity() * sizeof(voxel::FixedTriangle);
+    return true;
+  });
+
+  std::vector<ActivePatch*> todo;
+  for (ActivePatch& a : active_)
+    if (a.firstLayer <= last && !a.cached) todo.push_back(&a);
+  if (!todo.empty()) {
+    std::vector<tessellate::Patch> work(todo.size());
+    for (std::size_t k = 0; k < todo.size(); ++k) work[k] = todo[k]->patch;
+    std::vector<std::vector<std::array<glm::dvec3, 3>>> displaced;
+    displacePatches(work, displaced);
+    tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t k) {
+      auto& tris = todo[k]->triangles;
+      tris.clear();
+      for (const auto& m : displaced[k])
+        if (auto f = voxel::FixedTriangle::make(m[0], m[1], m[2], frame_)) tris.push_back(*f);
+      tris.shrink_to_fit();
+      todo[k]->cached = true;
+    });
+    for (ActivePatch* a : todo) cachedBytes_ += a->triangles.capacity() * sizeof(voxel::FixedTriangle);
+  }
+
+  slab_.clear();
+  for (const ActivePatch& a : active_) {
+    if (a.firstLayer > last) continue;
+    for (const voxel::FixedTriangle& f : a.triangles)
+      if (f.lastLayer >= first && f.firstLayer <= last) slab_.push_back(f);
+  }
+
+  // Entries the next slab may need stay, up to the cap; the oldest go
+  // first. Everything else is finished with.
+  std::vector<ActivePatch*> kept;
+  for (ActivePatch& a : active_)
+    if (a.cached && a.lastLayer > last) kept.push_back(&a);
+  for (ActivePatch& a : active_)
+    if (a.cached && a.lastLayer <= last) {
+      cachedBytes_ -= a.triangles.capacity() * sizeof(voxel::FixedTriangle);
+      a.triangles = {};
+      a.cached = false;
+    }
+  std::sort(kept.begin(), kept.end(), [](auto* a, auto* b) { return a->admitted < b->admitted; });
+  for (ActivePatch* a : kept) {
+    if (cachedBytes_ <= cacheBytes_) break;
+    cachedBytes_ -= a->triangles.capacity() * sizeof(voxel::FixedTriangle);
+    a->triangles = {};
+    a->cached = false;
+  }
+  return slab_;
+}
+
+void DisplacedSurface::forEachTriangle(const std::function<void(TriangleBatch)>& visit) const {
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  constexpr std::size_t kBaseTrianglesPerBatch = 2048;
+  std::vector<tessellate::Patch> patches;
+  std::vector<std::vector<std::array<glm::dvec3, 3>>> displaced;
+  std::vector<std::array<glm::dvec3, 3>> flat;
+  for (std::uint32_t first = 0; first < frames.triangleCount(); first += kBaseTrianglesPerBatch) {
+    patches.clear();
+    const std::uint32_t end = std::min<std::uint32_t>(first + kBaseTrianglesPerBatch, frames.triangleCount());
+    for (std::uint32_t t = first; t < end; ++t) tessellate::splitTriangle(frames, t, patchEdge_, patches);
+    displacePatches(patches, displaced);
+    flat.clear();
+    for (const auto& d : displaced) flat.insert(flat.end(), d.begin(), d.end());
+    visit(flat);
+  }
+}
+
+}  // namespace openfab::engine

@@ -1,0 +1,81 @@
+#pragma once
+// An object whose fablet displaces its surface, streamed slab by slab
+// (thesis §6.1 "Tessellate shape", "Surface fablet phase"): base triangles
+// enter in order of their lowest reachable layer, are cut into patches,
+// and each patch is tessellated into micropolygons, displaced by the
+// surface phase and snapped for voxelization when a slab first reaches it.
+// Patches that straddle the slab boundary are cached for the next slab;
+// the rest are dropped once the stream has passed them, so memory follows
+// the slab's cross-section, not the object's size. A fixed cap bounds the
+// cache: beyond it the oldest entries are evicted and recomputed if a
+// later slab needs them again.
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "core/geometry/triangle_mesh.h"
+#include "core/tessellate/micro_patch.h"
+#include "core/tessellate/surface_phase.h"
+#include "core/voxel/fixed_triangle.h"
+
+namespace openfab::engine {
+
+class DisplacedSurface {
+ public:
+  DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
+                   std::size_t cacheBytes = std::size_t(64) << 20);
+
+  // The box of the displaced surface itself (mm). Computing it costs one
+  // pass of the surface phase before streaming, and buys slice counts and
+  // build-volume checks that match what is printed rather than the
+  // conservative bound.
+  const geometry::Box3& box() const { return box_; }
+
+  // The displaced micro triangles that can cut layers [first, last]. Calls
+  // come in increasing, non-overlapping layer order; the result is valid
+  // until the next call.
+  const std::vector<voxel::FixedTriangle>& trianglesFor(int first, int last);
+
+  // Every displaced micro triangle in printer mm, a batch at a time,
+  // independent of the stream (support maps and checks use it).
+  using TriangleBatch = std::span<const std::array<glm::dvec3, 3>>;
+  void forEachTriangle(const std::function<void(TriangleBatch)>& visit) const;
+
+  // Points whose displacement was longer than the bound and was clamped.
+  std::int64_t clampedPoints() const { return clamped_; }
+  std::size_t bytes() const { return cachedBytes_ + slab_.capacity() * sizeof(voxel::FixedTriangle); }
+
+ private:
+  struct ActivePatch {
+    tessellate::Patch patch;
+    int firstLayer = 0, lastLayer = 0;  // reachable under any displacement
+    std::uint64_t admitted = 0;         // admission order, for eviction
+    bool cached = false;
+    std::vector<voxel::FixedTriangle> triangles;
+  };
+
+  // Tessellates and displaces the patches into micro triangles in mm.
+  void displacePatches(std::span<const tessellate::Patch> patches,
+                       std::vector<std::vector<std::array<glm::dvec3, 3>>>& out) const;
+  std::pair<int, int> reachableLayers(const glm::dvec3& lo, const glm::dvec3& hi) const;
+
+  tessellate::SurfacePhase& phase_;
+  voxel::VoxelFrame frame_;
+  std::size_t cacheBytes_;
+  double bound_;
+  geometry::Box3 box_;
+  double patchEdge_;
+  std::vector<std::uint32_t> order_;  // base triangles by first reachable layer
+  std::vector<int> firstLayer_;       // of each base triangle
+  std::size_t next_ = 0;
+  std::uint64_t admissions_ = 0;
+  std::deque<ActivePatch> active_;
+  std::size_t cachedBytes_ = 0;
+  mutable std::int64_t clamped_ = 0;
+  std::vector<voxel::FixedTriangle> slab_;
+};
+
+}  // namespace openfab::engine

@@ -1,0 +1,10 @@
+# Tessellation (thesis §4.2): base triangles to patches to micropolygons,
+# named so that displaced surfaces stay closed, and the surface phase
+# interface that displaces them.
+add_library(openfab_tessellate STATIC
+  surface_frames.cpp
+  patches.cpp
+  micro_triangulation.cpp
+  micro_patch.cpp)
+openfab_target_defaults(openfab_tessellate)
+target_link_libraries(openfab_tessellate PUBLIC openfab_geometry glm::glm)

@@ -1,0 +1,58 @@
+#pragma once
+// Base triangles cut into patches no longer than a given edge length, the
+// unit the tessellator streams and caches (thesis §6.1: tessellated
+// primitives that straddle slabs are cached). A patch is small enough that
+// its micropolygons fit a cache entry and its height a few slabs.
+//
+// Edges are split at their midpoints iff they are longer than the limit, a
+// decision that depends on the edge alone (red-green refinement), so two
+// triangles that share an edge split it at the same points. Points on a
+// base edge are kept as the parameter along the edge measured from its
+// lower-numbered vertex: halving keeps it exact, and both sides agree on it
+// bit for bit.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/tessellate/surface_frames.h"
+
+namespace openfab::tessellate {
+
+struct PatchCorner {
+  glm::dvec3 weights{0.0};  // in the base triangle
+  std::int8_t corner = -1;  // the base corner it is, or -1
+  std::int8_t edge = -1;    // the base edge it lies inside, or -1
+  double along = 0.0;       // on `edge`: from the edge's lower-numbered vertex
+};
+
+struct Patch {
+  std::uint32_t triangle = 0;
+  std::array<PatchCorner, 3> corners;
+};
+
+// The base edge both corners lie on (a base corner lies on its two edges),
+// or -1.
+int sharedBaseEdge(const PatchCorner& a, const PatchCorner& b);
+
+// The parameter of a corner along base edge e of triangle t (0 or 1 for a
+// base corner), measured from the edge's lower-numbered vertex.
+double alongEdge(const SurfaceFrames& frames, std::uint32_t t, int e, const PatchCorner& c);
+
+// The position of a patch corner, computed the way every triangle that
+// shares it would compute it.
+glm::dvec3 cornerPosition(const SurfaceFrames& frames, std::uint32_t t, const PatchCorner& c);
+
+// The length of the patch edge from a to b, the same whichever patch asks.
+double patchEdgeLength(const SurfaceFrames& frames, std::uint32_t t, const PatchCorner& a, const PatchCorner& b);
+
+// Whether a comes before b in an edge's canonical direction (lexicographic
+// weights), for edges inside a base triangle.
+bool canonicallyBefore(const PatchCorner& a, const PatchCorner& b);
+
+// Appends the patches of base triangle t, none with an edge longer than
+// `maxEdge` (mm).
+void splitTriangle(const SurfaceFrames& frames, std::uint32_t t, double maxEdge, std::vector<Patch>& out);
+
+}  // namespace openfab::tessellate

@@ -1,0 +1,37 @@
+#pragma once
+// The surface phase as the engine sees it (thesis §4.3): a function from
+// points of an object's base surface to their displacement. The fablet
+// runtime implements it by running a fablet's @Surface kernel; the engine
+// tessellates, displaces and voxelizes with it, and never needs to know
+// about kernels.
+#include <memory>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "core/tessellate/surface_frames.h"
+
+namespace openfab::tessellate {
+
+class SurfacePhase {
+ public:
+  virtual ~SurfacePhase() = default;
+
+  // The object's base surface, in printer millimetres.
+  virtual const SurfaceFrames& frames() const = 0;
+
+  // The largest length a displacement can have (mm): the smaller of the
+  // user's bound and the one inferred by interval arithmetic. The engine
+  // clamps longer displacements to it so its streaming stays conservative.
+  // 0 means the surface is not displaced.
+  virtual double bound() const = 0;
+
+  // The micropolygon edge length the phase evaluates for (its derivative
+  // quads span one micropolygon, which sets texture filter widths).
+  virtual double microEdge() const = 0;
+
+  // Displacement (printer mm) of every point. One caller at a time.
+  virtual void displace(std::span<const SurfacePoint> points, std::span<glm::dvec3> out) = 0;
+};
+
+}  // namespace openfab::tessellate

@@ -1,0 +1,188 @@
+// The surface phase displaces the geometry that gets voxelized (thesis
+// §4.3, §6.1): displaced spheres keep their analytic volume and stay
+// closed, bounds contain every displacement, and displaced objects obey
+// priorities (the insect in amber, thesis Fig. 7-2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "core/common/error.h"
+#include "core/engine/render.h"
+#include "core/fablet/fablet_runtime.h"
+#include "core/geometry/mesh_reader.h"
+#include "core/tessellate/micro_patch.h"
+#include "core/world/transform.h"
+#include "tests/fablet/fablet_test_support.h"
+#include "tests/support/test_worlds.h"
+
+namespace openfab::fablet {
+namespace {
+
+using test::Rendered;
+using test::runtime;
+
+const std::string kSamples = OPENFAB_SAMPLES;
+constexpr double kPi = 3.14159265358979323846;
+
+world::Object fabletObject(world::FabWorld& w, const std::string& name, const std::string& mesh, double scale,
+                           glm::dvec3 at, const std::string& fablet, nlohmann::json uniforms) {
+  world::Object o;
+  o.name = name;
+  o.shape = w.addShape(name, geometry::readMeshFile(kSamples + "/meshes/" + mesh));
+  o.transform = world::composeTransform(glm::dvec3(scale), glm::dvec3(0), at);
+  o.fablet = world::FabletBinding{kSamples + "/fablets/" + fablet, std::move(uniforms)};
+  return o;
+}
+
+// The unit icosphere at radius 10 mm, offset along its normals.
+world::FabWorld offsetSphere(double amount, std::optional<double> userBound = std::nullopt) {
+  world::FabWorld w = testing::emptyWorld(150, 25.4 / 150, {40, 40, 40});
+  world::Object o = fabletObject(w, "ball", "icosphere.obj", 10, {20, 20, 20}, "Offset.ofl",
+                                 {{"body", "a"}, {"amount", amount}});
+  o.fablet->displacementBoundMm = userBound;
+  w.addObject(o);
+  return w;
+}
+
+TEST(Displacement, OffsetSphereKeepsTheAnalyticVolumeAndStaysClosed) {
+  for (double amount : {2.0, -3.0, 0.4}) {
+    SCOPED_TRACE(amount);
+    const world::FabWorld w = offsetSphere(amount);
+    const Rendered r = test::renderThreshold(w);
+    EXPECT_EQ(r.stats.openRows, 0);  // no crack let a row cross the surface an odd number of times
+    const double volume = r.sink->count(1) * testing::voxelVolumeMm3(w.printer);
+    const double analytic = 4.0 / 3.0 * kPi * std::pow(10.0 + amount, 3);
+    EXPECT_NEAR(volume, analytic, 0.01 * analytic);
+    // The slices end where the displaced sphere does.
+    const double top = 20 + 10 + amount;
+    EXPECT_NEAR(r.sink->info().layerCount * w.printer.layerThicknessMm, top, w.printer.layerThicknessMm);
+  }
+}
+
+TEST(Displacement, ASmallerUserBoundWinsAndHoldsTheSurfaceToIt) {
+  const world::FabWorld w = offsetSphere(2.0, 0.5);
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  ASSERT_TRUE(stage->surfacePhase());
+  EXPECT_DOUBLE_EQ(stage->surfacePhase()->bound(), 0.5);
+  const Rendered r = test::renderThreshold(w);
+  const double volume = r.sink->count(1) * testing::voxelVolumeMm3(w.printer);
+  const double analytic = 4.0 / 3.0 * kPi * std::pow(10.5, 3);
+  EXPECT_NEAR(volume, analytic, 0.01 * analytic);
+}
+
+TEST(Displacement, TheIntervalBoundContainsEverySampledDisplacement) {
+  world::FabWorld w = testing::emptyWorld(200, 0.127, {80, 80, 80});
+  world::Object bunny = fabletObject(w, "bunny", "bunny-closed-6k.obj", 1, {0, 0, 0}, "Bumps.ofl",
+                                     {{"body", "a"}, {"height", 0.8}, {"period", 3.0}});
+  const auto box = w.shapes[bunny.shape].mesh->bounds();
+  bunny.transform = world::composeTransform(glm::dvec3(40.0 / box.size().y), glm::dvec3(0), {40, 40, 10});
+  w.addObject(bunny);
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  tessellate::SurfacePhase* phase = stage->surfacePhase();
+  ASSERT_TRUE(phase);
+  const double bound = phase->bound();
+  // Every micro vertex of the whole surface.
+  std::vector<tessellate::Patch> patches;
+  for (std::uint32_t t = 0; t < phase->frames().triangleCount(); ++t)
+    tessellate::splitTriangle(phase->frames(), t, 32 * phase->microEdge(), patches);
+  std::vector<tessellate::SurfacePoint> points;
+  tessellate::MicroTriangulation scratch;
+  tessellate::MicroPatch micro;
+  for (const auto& p : patches) {
+    tessellate::tessellatePatch(phase->frames(), p, phase->microEdge(), scratch, micro);
+    points.insert(points.end(), micro.points.begin(), micro.points.end());
+  }
+  std::vector<glm::dvec3> d(points.size());
+  phase->displace(points, d);
+  double largest = 0;
+  for (const auto& v : d) largest = std::max(largest, glm::length(v));
+  EXPECT_GT(points.size(), 100000u);
+  EXPECT_GE(bound, largest);
+  EXPECT_GT(largest, 0.75);  // the bumps reach nearly their full height somewhere
+  // Sound but not loose: the normal's components are bounded separately.
+  EXPECT_LE(bound, 0.8 * std::sqrt(3.0) * 1.01);
+}
+
+TEST(Displacement, AnUnboundableSurfaceNeedsTheUsersBound) {
+  const auto path = test::writeFablet("Noisy.ofl", "fablet Noisy { @uniform { Material a; }\n"
+                         "@Surface(@varying { SurfaceAttributes attr }) { return attr.n * fbm(attr.position, 3, 2.0, 0.5); }\n"
+                         "@Volume(@varying { VolumeAttributes attr }) { MaterialComposition mc; mc.Set(a, 1); return mc; } }\n");
+  world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
+  world::Object o = fabletObject(w, "ball", "icosphere.obj", 10, {20, 20, 20}, "Offset.ofl", {{"a", "a"}});
+  o.fablet->path = path;
+  w.addObject(o);
+  try {
+    runtime()->makeStage(w, w.objects[0], {});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
+    EXPECT_NE(what.find("fbm()"), std::string::npos) << what;
+    EXPECT_NE(what.find("\"displacement_bound\""), std::string::npos) << what;
+  }
+  w.objects[0].fablet->displacementBoundMm = 1.0;
+  EXPECT_DOUBLE_EQ(runtime()->makeStage(w, w.objects[0], {})->surfacePhase()->bound(), 1.0);
+}
+
+TEST(Displacement, ADisplacedSurfaceMayNotLeaveTheBuildVolume) {
+  world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
+  w.addObject(fabletObject(w, "ball", "icosphere.obj", 10, {20, 20, 10.5}, "Offset.ofl",
+                           {{"body", "a"}, {"amount", 1.0}}));
+  try {
+    test::renderThreshold(w);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
+    EXPECT_NE(what.find("leaves the build volume along z"), std::string::npos) << what;
+  }
+}
+
+// The insect in amber (thesis Fig. 7-2): a displaced insect of higher
+// priority inside a block of amber.
+world::FabWorld amber(bool withInsect, bool withAmber) {
+  world::FabWorld w = testing::emptyWorld(100, 0.254, {60, 60, 40});
+  if (withInsect) {
+    world::Object insect = fabletObject(w, "insect", "articulated-butterfly.stl", 1, {0, 0, 0}, "Bumps.ofl",
+                                        {{"body", "b"}, {"height", 0.6}, {"period", 2.5}});
+    // Fit the butterfly to 30 mm across, centred in the amber.
+    const auto box = w.shapes[insect.shape].mesh->bounds();
+    const double s = 30.0 / std::max(box.size().x, box.size().y);
+    insect.transform = world::composeTransform(glm::dvec3(s), glm::dvec3(0), glm::dvec3(30, 30, 12) - s * 0.5 * (box.lo + box.hi));
+    insect.priority = 1;
+    w.addObject(insect);
+  }
+  if (withAmber) testing::addObject(w, "amber", testing::boxMesh({10, 10, 0}, {50, 50, 24}), 1);
+  return w;
+}
+
+TEST(Displacement, TheInsectInAmberKeepsItsDisplacedShapeByPriority) {
+  const Rendered both = test::renderThreshold(amber(true, true));
+  const Rendered insect = test::renderThreshold(amber(true, false));
+  const Rendered block = test::renderThreshold(amber(false, true));
+  EXPECT_EQ(insect.stats.openRows, 0);
+  EXPECT_EQ(both.stats.openRows, 0);
+  ASSERT_GT(insect.sink->count(2), 20000);
+  // The insect wins every voxel it has alone; amber fills the rest of its block.
+  std::int64_t insectAgrees = 0, amberAgrees = 0, voxels = 0;
+  for (const auto& [layer, slots] : block.sink->layers()) {
+    for (int j = 0; j < block.sink->info().height; ++j)
+      for (int i = 0; i < block.sink->info().width; ++i) {
+        const int col = i + block.sink->info().originVoxel[0], row = j + block.sink->info().originVoxel[1];
+        const int b = both.sink->at(col, row, layer);
+        const bool inInsect = insect.sink->at(col, row, layer) != 0;
+        const bool inBlock = block.sink->at(col, row, layer) != 0;
+        ++voxels;
+        insectAgrees += (b == 2) == inInsect;
+        amberAgrees += (b == 1) == (inBlock && !inInsect);
+      }
+  }
+  EXPECT_EQ(insectAgrees, voxels);
+  EXPECT_EQ(amberAgrees, voxels);
+  EXPECT_EQ(both.sink->count(2), insect.sink->count(2));
+}
+
+}  // namespace
+}  // namespace openfab::fablet
