@@ -1,17 +1,20 @@
 // Render benchmark: the armadillo scaled to a height at 300 DPI, voxelized
 // and written as a PNG stack (or discarded, to measure classification
 // alone), in one material or through a fablet (--fablet, with --uniforms;
-// the fablet's materials are "a" and "b"). Writes one JSON object; run once
-// per size, since peak RSS is per process (bench/render/run.sh and
-// run_fablets.sh run the sizes).
+// the fablet's materials are "a" and "b"); or a whole sample fab world
+// (--world) scaled so the print's longest side is --height-in inches, at
+// 300 DPI. Writes one JSON object; run once per size, since peak RSS is
+// per process (bench/render/run.sh and run_fablets.sh run the sizes).
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/common/atomic_file.h"
@@ -21,6 +24,7 @@
 #include "core/geometry/mesh_reader.h"
 #include "core/output/png_stack_sink.h"
 #include "core/world/transform.h"
+#include "core/world/world_file.h"
 
 namespace {
 
@@ -34,6 +38,49 @@ class DiscardSink final : public openfab::output::SliceSink {
   void finish(const openfab::output::RenderStats&) override {}
   std::int64_t occupied = 0;
 };
+
+// Scales every object of `w` about the print's centre (on the plate) so the
+// print's longest side is `sizeMm`, at 300 DPI, with room to spare.
+void scaleWorld(openfab::world::FabWorld& w, double sizeMm) {
+  using namespace openfab;
+  geometry::Box3 box;
+  for (const auto& o : w.objects)
+    for (const auto& p : w.placedPositions(o)) box.extend(p);
+  const glm::dvec3 size = box.size();
+  const double s = sizeMm / std::max({size.x, size.y, size.z});
+  const glm::dvec3 centre((box.lo.x + box.hi.x) / 2, (box.lo.y + box.hi.y) / 2, box.lo.z);
+  const double room = sizeMm * 1.5 + 20;
+  const glm::dvec3 to(room / 2, room / 2, box.lo.z * s);
+  const glm::dmat4 move = glm::translate(glm::dmat4(1.0), to) * glm::scale(glm::dmat4(1.0), glm::dvec3(s)) *
+                          glm::translate(glm::dmat4(1.0), -centre);
+  for (auto& o : w.objects) o.transform = move * o.transform;
+  w.printer.dpiX = w.printer.dpiY = 300;
+  w.printer.layerThicknessMm = 25.4 / 300;
+  w.printer.buildVolumeMm = {room, room, room};
+}
+
+// The armadillo `heightIn` inches tall at 300 DPI, in material "a" or
+// through `fablet` (materials "a" and "b").
+openfab::world::FabWorld armadilloWorld(const std::string& mesh, double heightIn, const std::string& fablet,
+                                        const std::string& uniforms) {
+  using namespace openfab;
+  world::FabWorld w;
+  w.printer.dpiX = w.printer.dpiY = 300;
+  w.printer.layerThicknessMm = 25.4 / 300;
+  w.printer.buildVolumeMm = {400, 400, 400};
+  w.addMaterial(1, "a", {240, 240, 240});
+  w.addMaterial(2, "b", {40, 40, 40});
+  const int shape = w.addShape("armadillo", geometry::readMeshFile(mesh), mesh);
+  world::Object o;
+  o.name = "armadillo";
+  o.shape = shape;
+  if (fablet.empty()) o.materialId = 1;
+  else o.fablet = world::FabletBinding{fablet, nlohmann::json::parse(uniforms)};
+  const nlohmann::json transform = {{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", heightIn * 25.4}, {"place_at", {200, 200}}};
+  o.transform = world::parseTransform(transform, *w.shapes[shape].mesh, world::JsonFields(nlohmann::json::object(), "bench"));
+  w.addObject(o);
+  return w;
+}
 
 }  // namespace
 
@@ -55,30 +102,25 @@ int main(int argc, char** argv) {
   app.add_option("--fablet", fablet, "Fablet (.ofl) for the armadillo instead of one material");
   app.add_option("--uniforms", uniforms, "The fablet's uniform values as JSON");
   app.add_option("--dither", dither, "Dither method (default: threshold)");
+  std::string worldFile;
+  app.add_option("--world", worldFile, "A fab world to render instead of the armadillo, scaled to --height-in along its longest side");
   CLI11_PARSE(app, argc, argv);
 
   using namespace openfab;
   world::FabWorld w;
-  w.printer.dpiX = w.printer.dpiY = 300;
-  w.printer.layerThicknessMm = 25.4 / 300;
-  w.printer.buildVolumeMm = {400, 400, 400};
-  w.addMaterial(1, "a", {240, 240, 240});
-  w.addMaterial(2, "b", {40, 40, 40});
-  const int shape = w.addShape("armadillo", geometry::readMeshFile(mesh), mesh);
-  world::Object o;
-  o.name = "armadillo";
-  o.shape = shape;
-  if (fablet.empty()) o.materialId = 1;
-  else o.fablet = world::FabletBinding{fablet, nlohmann::json::parse(uniforms)};
-  const nlohmann::json transform = {{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", heightIn * 25.4}, {"place_at", {200, 200}}};
-  o.transform = world::parseTransform(transform, *w.shapes[shape].mesh, world::JsonFields(nlohmann::json::object(), "bench"));
-  w.addObject(o);
+  if (!worldFile.empty()) {
+    w = world::loadFabWorld(worldFile);
+    scaleWorld(w, heightIn * 25.4);
+    mesh = worldFile;
+  } else {
+    w = armadilloWorld(mesh, heightIn, fablet, uniforms);
+  }
   w.validate();
 
   engine::RenderOptions options;
   options.threads = threads;
   options.jobName = "armadillo";
-  options.dither = dither;
+  options.dither = dither;  // empty: the world's own
   // The fablet is compiled in memory, so compile time is part of the
   // measured start-up (and of the time to the first slice).
   options.stages = std::make_shared<fablet::FabletRuntime>()->stageFactory();
@@ -104,9 +146,10 @@ int main(int argc, char** argv) {
   getrusage(RUSAGE_SELF, &usage);
   const double cpuSeconds = usage.ru_utime.tv_sec + usage.ru_utime.tv_usec * 1e-6 + usage.ru_stime.tv_sec +
                             usage.ru_stime.tv_usec * 1e-6;
-  const std::string name = fablet.empty() ? (discard ? "voxelize_classify" : "voxelize_png")
-                                          : "fablet_" + std::filesystem::path(fablet).stem().string() +
-                                                (discard ? "_discard" : "_png");
+  const std::string name = !worldFile.empty() ? "world_" + std::filesystem::path(worldFile).stem().string()
+                           : fablet.empty()   ? (discard ? "voxelize_classify" : "voxelize_png")
+                                              : "fablet_" + std::filesystem::path(fablet).stem().string() +
+                                                  (discard ? "_discard" : "_png");
   nlohmann::json result = {{"benchmark", name},
                            {"mesh", std::filesystem::path(mesh).filename().string()},
                            {"height_in", heightIn},

@@ -17,6 +17,8 @@ namespace {
 // few hundred micro triangles per cache entry, and a patch's height a
 // small part of a slab.
 constexpr double kPatchMicroEdges = 32.0;
+// Patches displaced together outside the stream (box, support map).
+constexpr std::size_t kPatchesPerBatch = 256;
 
 }  // namespace
 
@@ -32,10 +34,7 @@ DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel:
     for (int c = 0; c < 3; ++c) b.extend(frames.corner(t, c));
     firstLayer_[t] = reachableLayers(b.lo, b.hi).first;
   }
-  forEachTriangle([&](TriangleBatch batch) {
-    for (const auto& tri : batch)
-      for (const auto& p : tri) box_.extend(p);
-  });
+  box_ = displacedBox();
   order_.resize(T);
   std::iota(order_.begin(), order_.end(), 0u);
   std::stable_sort(order_.begin(), order_.end(), [&](auto a, auto b) { return firstLayer_[a] < firstLayer_[b]; });
@@ -110,20 +109,22 @@ const std::vector<voxel::FixedTriangle>& DisplacedSurface::trianglesFor(int firs
   std::vector<ActivePatch*> todo;
   for (ActivePatch& a : active_)
     if (a.firstLayer <= last && !a.cached) todo.push_back(&a);
-  if (!todo.empty()) {
-    std::vector<tessellate::Patch> work(todo.size());
-    for (std::size_t k = 0; k < todo.size(); ++k) work[k] = todo[k]->patch;
-    std::vector<std::vector<std::array<glm::dvec3, 3>>> displaced;
+  std::vector<tessellate::Patch> work;
+  std::vector<std::vector<std::array<glm::dvec3, 3>>> displaced;
+  for (std::size_t first = 0; first < todo.size(); first += kPatchesPerBatch) {
+    const std::size_t count = std::min(kPatchesPerBatch, todo.size() - first);
+    work.resize(count);
+    for (std::size_t k = 0; k < count; ++k) work[k] = todo[first + k]->patch;
     displacePatches(work, displaced);
-    tbb::parallel_for(std::size_t(0), todo.size(), [&](std::size_t k) {
-      auto& tris = todo[k]->triangles;
+    tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
+      auto& tris = todo[first + k]->triangles;
       tris.clear();
       for (const auto& m : displaced[k])
         if (auto f = voxel::FixedTriangle::make(m[0], m[1], m[2], frame_)) tris.push_back(*f);
       tris.shrink_to_fit();
-      todo[k]->cached = true;
+      todo[first + k]->cached = true;
     });
-    for (ActivePatch* a : todo) cachedBytes_ += a->triangles.capacity() * sizeof(voxel::FixedTriangle);
+    for (std::size_t k = 0; k < count; ++k) cachedBytes_ += todo[first + k]->triangles.capacity() * sizeof(voxel::FixedTriangle);
   }
 
   slab_.clear();
@@ -154,21 +155,83 @@ const std::vector<voxel::FixedTriangle>& DisplacedSurface::trianglesFor(int firs
   return slab_;
 }
 
-void DisplacedSurface::forEachTriangle(const std::function<void(TriangleBatch)>& visit) const {
-  const tessellate::SurfaceFrames& frames = phase_.frames();
-  constexpr std::size_t kBaseTrianglesPerBatch = 2048;
+void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,
+                                         const std::function<void(TriangleBatch)>& visit) const {
   std::vector<tessellate::Patch> patches;
   std::vector<std::vector<std::array<glm::dvec3, 3>>> displaced;
   std::vector<std::array<glm::dvec3, 3>> flat;
-  for (std::uint32_t first = 0; first < frames.triangleCount(); first += kBaseTrianglesPerBatch) {
+  for (;;) {
     patches.clear();
-    const std::uint32_t end = std::min<std::uint32_t>(first + kBaseTrianglesPerBatch, frames.triangleCount());
-    for (std::uint32_t t = first; t < end; ++t) tessellate::splitTriangle(frames, t, patchEdge_, patches);
+    // Batches of patches, not base triangles: a patch holds at most about
+    // 2 * 32^2 micro triangles, so a batch's memory is bounded whatever
+    // the mesh's triangle sizes.
+    while (patches.size() < kPatchesPerBatch && next(patches)) {}
+    if (patches.empty()) return;
     displacePatches(patches, displaced);
     flat.clear();
     for (const auto& d : displaced) flat.insert(flat.end(), d.begin(), d.end());
     visit(flat);
   }
+}
+
+void DisplacedSurface::forEachTriangle(const std::function<void(TriangleBatch)>& visit) const {
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  std::uint32_t t = 0;
+  displaceInBatches(
+      [&](std::vector<tessellate::Patch>& out) {
+        if (t >= frames.triangleCount()) return false;
+        tessellate::splitTriangle(frames, t++, patchEdge_, out);
+        return true;
+      },
+      visit);
+}
+
+geometry::Box3 DisplacedSurface::displacedBox() const {
+  // Branch and bound per face of the box: a patch can push the box out
+  // along a direction only if its base extreme there lies within the bound
+  // of the best value found so far, so only patches near the six extremes
+  // are displaced, not the whole surface.
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  struct Candidate {
+    tessellate::Patch patch;
+    geometry::Box3 base;
+  };
+  std::vector<Candidate> all;
+  std::vector<tessellate::Patch> patches;
+  for (std::uint32_t t = 0; t < frames.triangleCount(); ++t) {
+    patches.clear();
+    tessellate::splitTriangle(frames, t, patchEdge_, patches);
+    for (const auto& p : patches) {
+      Candidate c{p, {}};
+      for (const auto& corner : p.corners) c.base.extend(tessellate::cornerPosition(frames, t, corner));
+      all.push_back(c);
+    }
+  }
+  geometry::Box3 box;
+  std::vector<bool> done(all.size(), false);
+  std::vector<std::uint32_t> order(all.size());
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      // Patches from the most extreme base value inwards.
+      auto extreme = [&](std::uint32_t k) { return side ? -all[k].base.hi[axis] : all[k].base.lo[axis]; };
+      std::iota(order.begin(), order.end(), 0u);
+      std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return extreme(a) < extreme(b); });
+      auto best = [&] { return box.empty() ? 1e300 : side ? -box.hi[axis] : box.lo[axis]; };
+      std::size_t i = 0;
+      displaceInBatches(
+          [&](std::vector<tessellate::Patch>& out) {
+            while (i < order.size() && done[order[i]]) ++i;
+            if (i >= order.size() || extreme(order[i]) - bound_ >= best()) return false;
+            done[order[i]] = true;
+            out.push_back(all[order[i++]].patch);
+            return true;
+          },
+          [&](TriangleBatch batch) {
+            for (const auto& tri : batch)
+              for (const auto& p : tri) box.extend(p);
+          });
+    }
+  return box;
 }
 
 }  // namespace openfab::engine

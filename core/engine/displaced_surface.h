@@ -28,10 +28,10 @@ class DisplacedSurface {
   DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
                    std::size_t cacheBytes = std::size_t(64) << 20);
 
-  // The box of the displaced surface itself (mm). Computing it costs one
-  // pass of the surface phase before streaming, and buys slice counts and
-  // build-volume checks that match what is printed rather than the
-  // conservative bound.
+  // The box of the displaced surface itself (mm), so slice counts and
+  // build-volume checks match what is printed rather than the conservative
+  // bound. Only the patches that can reach the box's faces are displaced
+  // to find it.
   const geometry::Box3& box() const { return box_; }
 
   // The displaced micro triangles that can cut layers [first, last]. Calls
@@ -61,6 +61,11 @@ class DisplacedSurface {
   void displacePatches(std::span<const tessellate::Patch> patches,
                        std::vector<std::vector<std::array<glm::dvec3, 3>>>& out) const;
   std::pair<int, int> reachableLayers(const glm::dvec3& lo, const glm::dvec3& hi) const;
+  // Displaces the patches `next` appends (false: no more), a bounded batch
+  // at a time.
+  void displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,
+                         const std::function<void(TriangleBatch)>& visit) const;
+  geometry::Box3 displacedBox() const;
 
   tessellate::SurfacePhase& phase_;
   voxel::VoxelFrame frame_;

@@ -165,8 +165,8 @@ class Renderer {
       }
       std::erase_if(working, [&](const ActiveObject& a) { return a.object->bounds.layerHi <= layer; });
       std::sort(working.begin(), working.end(), [](const auto& a, const auto& b) { return a.ownerId < b.ownerId; });
-      for (auto& a : working) a.sweep(layer, slabLast);
-      trackDisplacedBytes(working);
+      for (auto& a : working)
+        if (!a.object->displaced) a.sweep(layer, slabLast);
 
       processSlab(working);
       if (options_.cancel) options_.cancel->throwIfCancelled();
@@ -240,13 +240,24 @@ class Renderer {
     // spans[layer][k]: voxels of working[k] in that layer.
     std::vector<std::vector<std::vector<VoxelSpan>>> spans(slab_.layers,
                                                            std::vector<std::vector<VoxelSpan>>(working.size()));
-    tbb::parallel_for(0, slab_.layers, [&](int z) {
-      // A cancel skips the rest of the slab; run() throws before output.
-      if (options_.cancel && options_.cancel->cancelled()) return;
-      LayerScratch& s = scratch_.local();
-      mixtures_.clear(z * layerVoxels, (z + 1) * layerVoxels);
-      voxelizeLayer(working, z, s, spans[z]);
-    }, tbb::simple_partitioner());
+    // Displaced surfaces make their micro triangles a few layers at a
+    // time, so their memory follows a thin band of the print, not the slab
+    // (a flat object can have millions of micro triangles per layer).
+    const bool displaced = std::any_of(working.begin(), working.end(), [](const auto& a) { return a.object->displaced != nullptr; });
+    const int step = displaced ? std::max(2 * tbb::this_task_arena::max_concurrency(), 4) : slab_.layers;
+    for (int z0 = 0; z0 < slab_.layers; z0 += step) {
+      const int z1 = std::min(z0 + step, slab_.layers);
+      for (auto& a : working)
+        if (a.object->displaced) a.sweep(slab_.firstLayer + z0, slab_.firstLayer + z1 - 1);
+      trackDisplacedBytes(working);
+      tbb::parallel_for(z0, z1, [&](int z) {
+        // A cancel skips the rest of the slab; run() throws before output.
+        if (options_.cancel && options_.cancel->cancelled()) return;
+        LayerScratch& s = scratch_.local();
+        mixtures_.clear(z * layerVoxels, (z + 1) * layerVoxels);
+        voxelizeLayer(working, z, s, spans[z]);
+      }, tbb::simple_partitioner());
+    }
 
     for (std::size_t k = 0; k < working.size(); ++k) {
       std::vector<VoxelSpan> batch;

@@ -57,10 +57,21 @@ void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
   // two tasks write the same column and the result is deterministic.
   constexpr int kBand = 32;
   const int bands = (window_.height() + kBand - 1) / kBand;
+  // Each band visits only the triangles whose rows reach it (binned in
+  // order, so a band sees its triangles in input order).
+  std::vector<std::vector<std::uint32_t>> inBand(std::max(bands, 0));
+  for (std::uint32_t k = 0; k < triangles.size(); ++k) {
+    const TopTriangle& t = triangles[k];
+    const i64 r0 = voxel::firstCentreAtOrAbove(std::min({t.y[0], t.y[1], t.y[2]})) - window_.rowLo;
+    const i64 r1 = voxel::lastCentreAtOrBelow(std::max({t.y[0], t.y[1], t.y[2]})) - window_.rowLo;
+    for (i64 b = std::max<i64>(r0, 0) / kBand; b <= std::min<i64>(r1, window_.height() - 1) / kBand && r0 <= r1; ++b)
+      inBand[b].push_back(k);
+  }
   tbb::parallel_for(0, bands, [&](int band) {
     const i64 bandLo = window_.rowLo + i64(band) * kBand;
     const i64 bandHi = std::min<i64>(bandLo + kBand, window_.rowHi);
-    for (const TopTriangle& t : triangles) {
+    for (std::uint32_t k : inBand[band]) {
+      const TopTriangle& t = triangles[k];
       const i64 xMin = std::min({t.x[0], t.x[1], t.x[2]}), xMax = std::max({t.x[0], t.x[1], t.x[2]});
       const i64 yMin = std::min({t.y[0], t.y[1], t.y[2]}), yMax = std::max({t.y[0], t.y[1], t.y[2]});
       const i64 r0 = std::max(voxel::firstCentreAtOrAbove(yMin), bandLo);
