@@ -59,10 +59,10 @@ void scaleWorld(openfab::world::FabWorld& w, double sizeMm) {
   w.printer.buildVolumeMm = {room, room, room};
 }
 
-// The armadillo `heightIn` inches tall at 300 DPI, in material "a" or
-// through `fablet` (materials "a" and "b").
-openfab::world::FabWorld armadilloWorld(const std::string& mesh, double heightIn, const std::string& fablet,
-                                        const std::string& uniforms) {
+// The armadillo `heightIn` inches tall at 300 DPI, `liftMm` above the
+// plate, in material "a" or through `fablet` (materials "a" and "b").
+openfab::world::FabWorld armadilloWorld(const std::string& mesh, double heightIn, double liftMm,
+                                        const std::string& fablet, const std::string& uniforms) {
   using namespace openfab;
   world::FabWorld w;
   w.printer.dpiX = w.printer.dpiY = 300;
@@ -76,7 +76,8 @@ openfab::world::FabWorld armadilloWorld(const std::string& mesh, double heightIn
   o.shape = shape;
   if (fablet.empty()) o.materialId = 1;
   else o.fablet = world::FabletBinding{fablet, nlohmann::json::parse(uniforms)};
-  const nlohmann::json transform = {{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", heightIn * 25.4}, {"place_at", {200, 200}}};
+  const nlohmann::json transform = {{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", heightIn * 25.4}, {"place_at", {200, 200}},
+                                     {"translate", {0, 0, liftMm}}};
   o.transform = world::parseTransform(transform, *w.shapes[shape].mesh, world::JsonFields(nlohmann::json::object(), "bench"));
   w.addObject(o);
   return w;
@@ -103,6 +104,8 @@ int main(int argc, char** argv) {
   app.add_option("--uniforms", uniforms, "The fablet's uniform values as JSON");
   app.add_option("--dither", dither, "Dither method (default: threshold)");
   std::string worldFile;
+  double liftMm = 0;
+  app.add_option("--lift-mm", liftMm, "Raise the armadillo off the plate (room for a displacement below it)");
   app.add_option("--world", worldFile, "A fab world to render instead of the armadillo, scaled to --height-in along its longest side");
   CLI11_PARSE(app, argc, argv);
 
@@ -113,7 +116,7 @@ int main(int argc, char** argv) {
     scaleWorld(w, heightIn * 25.4);
     mesh = worldFile;
   } else {
-    w = armadilloWorld(mesh, heightIn, fablet, uniforms);
+    w = armadilloWorld(mesh, heightIn, liftMm, fablet, uniforms);
   }
   w.validate();
 

@@ -4,7 +4,11 @@
 #    3 and 6 inches, end to end: Floyd-Steinberg and PNG output (issue:
 #    geometry stages);
 #  - Marble (3-octave Perlin turbulence), volume phase without output
-#    (issue: OpenFL).
+#    (issue: OpenFL);
+#  - Spikes (displaced micro-spikes, a zebra layer by distance()) on the
+#    armadillo, and the insect-in-amber and marble-table samples scaled to
+#    each size along their longest side, end to end (issue: gallery and
+#    benchmark suite, the thesis's Table 7.1 workloads).
 # Merges the results into bench/results/fablet.json.
 #   bench/render/run_fablets.sh [BUILD_DIR] [SIZES...]
 set -euo pipefail
@@ -22,6 +26,14 @@ for size in ${sizes[@]}; do
     --json "$tmp/shell_png_$size.json"
 done
 "$bin" --height-in 3 --fablet "$fablets/Marble.ofl" --uniforms "$marble" --discard --json "$tmp/marble_discard_3.json"
+spikes='{"light": "a", "dark": "b", "core": "a", "height": 0.8, "period": 2.0, "stripe": 3.0, "depth": 0.8}'
+for size in ${sizes[@]}; do
+  "$bin" --height-in "$size" --lift-mm 1 --fablet "$fablets/Spikes.ofl" --uniforms "$spikes" --dither floyd-steinberg \
+    --json "$tmp/spikes_png_$size.json"
+  for world in insect-in-amber marble-table; do
+    "$bin" --height-in "$size" --world "$root/samples/$world.fab" --json "$tmp/world_${world}_$size.json"
+  done
+done
 mkdir -p "$root/bench/results"
 python3 - "$tmp" "$root/bench/results/fablet.json" <<'PY'
 import json, os, sys

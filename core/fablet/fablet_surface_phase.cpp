@@ -21,6 +21,7 @@ FabletSurfacePhase::FabletSurfacePhase(std::shared_ptr<const tessellate::Surface
       records_(fablet, *frames_, where),
       surface_(std::move(surface)),
       outStride_(fablet.reflection.at("surface").at("output_stride_words")),
+      quads_(fablet.reflection.at("surface").at("requires_subgroup_quad").get<bool>()),
       microEdge_(microEdge),
       inferred_(interval ? inferBound(*interval) : std::numeric_limits<double>::infinity()) {
   bound_ = std::min(inferred_, userBound.value_or(std::numeric_limits<double>::infinity()));
@@ -62,28 +63,33 @@ double FabletSurfacePhase::inferBound(Kernel& interval) const {
 }
 
 void FabletSurfacePhase::displace(std::span<const tessellate::SurfacePoint> points, std::span<glm::dvec3> out) {
-  // Each point is lane 0 of a quad whose other lanes step one micropolygon
-  // along the owner triangle's edges from corner 0: quad differences are
-  // then derivatives per micropolygon.
-  const std::size_t perChunk = surface_->capacity() / 4;
+  // With derivatives (texture filtering), each point is lane 0 of a quad
+  // whose other lanes step one micropolygon along the owner triangle's
+  // edges from corner 0, so quad differences are derivatives per
+  // micropolygon. Without, a point is one lane.
+  const std::size_t lanes = quads_ ? 4 : 1;
+  const std::size_t perChunk = surface_->capacity() / lanes;
   const std::uint32_t stride = records_.stride();
   for (std::size_t first = 0; first < points.size(); first += perChunk) {
     const std::size_t count = std::min(perChunk, points.size() - first);
     auto items = surface_->words("items");
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
       const tessellate::SurfacePoint& p = points[first + k];
+      const int integerCorner = int(std::max_element(&p.weights[0], &p.weights[0] + 3) - &p.weights[0]);
+      std::uint32_t* record = items.data() + k * lanes * stride;
+      records_.write(p.triangle, p.weights, integerCorner, record);
+      if (!quads_) return;
       const double s1 = microEdge_ / std::max(glm::length(frames_->corner(p.triangle, 1) - frames_->corner(p.triangle, 0)), 1e-12);
       const double s2 = microEdge_ / std::max(glm::length(frames_->corner(p.triangle, 2) - frames_->corner(p.triangle, 0)), 1e-12);
       const glm::dvec3 d1(-s1, s1, 0.0), d2(-s2, 0.0, s2);
-      const int integerCorner = int(std::max_element(&p.weights[0], &p.weights[0] + 3) - &p.weights[0]);
-      const glm::dvec3 lanes[4] = {p.weights, p.weights + d1, p.weights + d2, p.weights + d1 + d2};
-      for (int lane = 0; lane < 4; ++lane)
-        records_.write(p.triangle, lanes[lane], integerCorner, items.data() + (k * 4 + lane) * stride);
+      records_.write(p.triangle, p.weights + d1, integerCorner, record + stride);
+      records_.write(p.triangle, p.weights + d2, integerCorner, record + 2 * stride);
+      records_.write(p.triangle, p.weights + d1 + d2, integerCorner, record + 3 * stride);
     });
-    surface_->run(static_cast<std::uint32_t>(count * 4));
+    surface_->run(static_cast<std::uint32_t>(count * lanes));
     const auto result = surface_->words("output");
     for (std::size_t k = 0; k < count; ++k) {
-      const std::uint32_t* r = result.data() + k * 4 * outStride_;
+      const std::uint32_t* r = result.data() + k * lanes * outStride_;
       out[first + k] = glm::dvec3(std::bit_cast<float>(r[0]), std::bit_cast<float>(r[1]), std::bit_cast<float>(r[2]));
     }
   }

@@ -7,6 +7,9 @@
 // The displacement bound is the smaller of the binding's
 // "displacement_bound" and the bound inferred by running the fablet's
 // interval kernel over every base triangle.
+//
+// A kernel that takes no derivatives (reflection: requires_subgroup_quad
+// false) runs one lane per micro vertex instead of four.
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +45,7 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
   SurfaceRecords records_;
   std::unique_ptr<Kernel> surface_;
   std::uint32_t outStride_ = 0;
+  bool quads_ = false;  // the kernel takes derivatives: run points as 2x2 quads
   double microEdge_;
   double inferred_;
   double bound_;

@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 
@@ -162,8 +163,12 @@ NearestPoint NearestSurface::nearestAmong(const glm::vec3& p, std::span<const Ca
     // |p - T| >= |c - T| - |p - c|: no later candidate can beat the best.
     if (k.distance - length - margin > best.distance) break;
     // Convexity: |p - T| >= |c - T| + u . (p - c), u known to 1/127.
+    // (A zero direction, the point at c itself, knows nothing: the plain
+    // triangle inequality. Tested as one word: std::array's == is a
+    // memcmp call, 10 % of a displaced render.)
+    const bool unknown = std::bit_cast<std::uint32_t>(k.direction) == 0;
     const float bound = k.distance + scaled.x * k.direction[0] + scaled.y * k.direction[1] +
-                        scaled.z * k.direction[2] - (k.direction == std::array<std::int8_t, 4>{} ? length : kDirectionError * length);
+                        scaled.z * k.direction[2] - (unknown ? length : kDirectionError * length);
     if (bound - margin > best.distance) continue;
     consider(p, k.triangle, best);
   }

@@ -226,11 +226,20 @@ TEST(FabletRender, UnknownTextureIsNamed) {
 }
 
 TEST(FabletRender, SampleWorldsLoadAndBind) {
-  for (const char* sample : {"magic-postcard.fab", "marble-bunny.fab", "armadillo-shell.fab", "holes-armadillo.fab",
-                             "foam-bunny.fab", "foam-toy.fab", "marble-table.fab", "anisotropic-rods.fab"}) {
-    const world::FabWorld w = world::loadFabWorld(kSamples + "/" + sample);
-    for (const auto& o : w.objects) EXPECT_NE(runtime()->makeStage(w, o, {}), nullptr) << sample;
+  int fablets = 0, displaced = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSamples)) {
+    if (entry.path().extension() != ".fab") continue;
+    const world::FabWorld w = world::loadFabWorld(entry.path());
+    for (const auto& o : w.objects) {
+      if (!o.fablet) continue;
+      ++fablets;
+      auto stage = runtime()->makeStage(w, o, {});
+      ASSERT_NE(stage, nullptr) << entry.path();
+      displaced += stage->surfacePhase() && stage->surfacePhase()->bound() > 0;
+    }
   }
+  EXPECT_GE(fablets, 11);
+  EXPECT_GE(displaced, 3);  // the postcard, the insect, the spiky armadillo
 }
 
 }  // namespace
