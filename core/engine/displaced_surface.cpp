@@ -174,14 +174,42 @@ void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<te
   }
 }
 
-void DisplacedSurface::forEachTriangle(const std::function<void(TriangleBatch)>& visit) const {
+std::vector<DisplacedSurface::BasePatch> DisplacedSurface::allPatches() const {
   const tessellate::SurfaceFrames& frames = phase_.frames();
-  std::uint32_t t = 0;
+  std::vector<BasePatch> all;
+  std::vector<tessellate::Patch> patches;
+  for (std::uint32_t t = 0; t < frames.triangleCount(); ++t) {
+    patches.clear();
+    tessellate::splitTriangle(frames, t, patchEdge_, patches);
+    for (const auto& p : patches) {
+      BasePatch c{p, {}};
+      for (const auto& corner : p.corners) c.base.extend(tessellate::cornerPosition(frames, t, corner));
+      all.push_back(c);
+    }
+  }
+  return all;
+}
+
+void DisplacedSurface::forEachTriangleFromAbove(const std::function<bool(const geometry::Box3&)>& mayMatter,
+                                                const std::function<void(TriangleBatch)>& visit) const {
+  const std::vector<BasePatch> all = allPatches();
+  std::vector<std::uint32_t> order(all.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return all[a].base.hi.z > all[b].base.hi.z; });
+  std::size_t i = 0;
   displaceInBatches(
       [&](std::vector<tessellate::Patch>& out) {
-        if (t >= frames.triangleCount()) return false;
-        tessellate::splitTriangle(frames, t++, patchEdge_, out);
-        return true;
+        while (i < order.size()) {
+          geometry::Box3 reach = all[order[i]].base;
+          reach.lo -= glm::dvec3(bound_);
+          reach.hi += glm::dvec3(bound_);
+          const tessellate::Patch& p = all[order[i++]].patch;
+          if (mayMatter(reach)) {
+            out.push_back(p);
+            return true;
+          }
+        }
+        return false;
       },
       visit);
 }
@@ -191,22 +219,7 @@ geometry::Box3 DisplacedSurface::displacedBox() const {
   // along a direction only if its base extreme there lies within the bound
   // of the best value found so far, so only patches near the six extremes
   // are displaced, not the whole surface.
-  const tessellate::SurfaceFrames& frames = phase_.frames();
-  struct Candidate {
-    tessellate::Patch patch;
-    geometry::Box3 base;
-  };
-  std::vector<Candidate> all;
-  std::vector<tessellate::Patch> patches;
-  for (std::uint32_t t = 0; t < frames.triangleCount(); ++t) {
-    patches.clear();
-    tessellate::splitTriangle(frames, t, patchEdge_, patches);
-    for (const auto& p : patches) {
-      Candidate c{p, {}};
-      for (const auto& corner : p.corners) c.base.extend(tessellate::cornerPosition(frames, t, corner));
-      all.push_back(c);
-    }
-  }
+  const std::vector<BasePatch> all = allPatches();
   geometry::Box3 box;
   std::vector<bool> done(all.size(), false);
   std::vector<std::uint32_t> order(all.size());

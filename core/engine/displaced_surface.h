@@ -39,10 +39,15 @@ class DisplacedSurface {
   // until the next call.
   const std::vector<voxel::FixedTriangle>& trianglesFor(int first, int last);
 
-  // Every displaced micro triangle in printer mm, a batch at a time,
-  // independent of the stream (support maps and checks use it).
+  // The displaced micro triangles in printer mm, a batch at a time,
+  // independent of the stream, of every patch whose reach (its base box
+  // grown by the bound) `mayMatter` accepts. Patches come from the highest
+  // down, and `mayMatter` is asked just before each is displaced, so a
+  // caller that only needs what is visible from above (the support map)
+  // can skip patches already covered by what it has seen.
   using TriangleBatch = std::span<const std::array<glm::dvec3, 3>>;
-  void forEachTriangle(const std::function<void(TriangleBatch)>& visit) const;
+  void forEachTriangleFromAbove(const std::function<bool(const geometry::Box3&)>& mayMatter,
+                                const std::function<void(TriangleBatch)>& visit) const;
 
   // Points whose displacement was longer than the bound and was clamped.
   std::int64_t clampedPoints() const { return clamped_; }
@@ -66,6 +71,12 @@ class DisplacedSurface {
   void displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,
                          const std::function<void(TriangleBatch)>& visit) const;
   geometry::Box3 displacedBox() const;
+  // Every patch of the surface with its base box.
+  struct BasePatch {
+    tessellate::Patch patch;
+    geometry::Box3 base;
+  };
+  std::vector<BasePatch> allPatches() const;
 
   tessellate::SurfacePhase& phase_;
   voxel::VoxelFrame frame_;

@@ -199,15 +199,15 @@ class Renderer {
     return std::chrono::duration<double>(Clock::now() - since).count();
   }
 
-  // Rasterizes what will be printed into the support map: the displaced
-  // micro triangles of displaced objects, the mesh of every other.
+  // Rasterizes what will be printed into the support map: the mesh of
+  // every undisplaced object, then the displaced micro triangles of the
+  // others, from the highest patch down, skipping patches that lie under
+  // columns already topped above them (a displaced insect inside amber
+  // costs nothing here).
   void addSupportGeometry() {
     std::vector<bool> displaced(world_.objects.size(), false);
     for (const auto& o : objects_)
-      if (o.displaced) {
-        displaced[o.objectIndex] = true;
-        o.displaced->forEachTriangle([&](DisplacedSurface::TriangleBatch batch) { support_->addTriangles(batch); });
-      }
+      if (o.displaced) displaced[o.objectIndex] = true;
     constexpr std::size_t kBatch = std::size_t(1) << 16;
     std::vector<std::array<glm::dvec3, 3>> batch;
     for (std::size_t i = 0; i < world_.objects.size(); ++i) {
@@ -221,6 +221,11 @@ class Renderer {
         support_->addTriangles(batch);
       }
     }
+    for (const auto& o : objects_)
+      if (o.displaced)
+        o.displaced->forEachTriangleFromAbove(
+            [&](const geometry::Box3& reach) { return support_->couldRaise(reach.lo, reach.hi); },
+            [&](DisplacedSurface::TriangleBatch b) { support_->addTriangles(b); });
   }
 
   // The displaced surfaces' caches change size slab by slab.

@@ -104,6 +104,20 @@ void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
   });
 }
 
+bool SupportMap::couldRaise(const glm::dvec3& lo, const glm::dvec3& hi) const {
+  const i64 c0 = std::max<i64>(voxel::firstCentreAtOrAbove(frame_.toFixed(lo.x, 0)), window_.colLo);
+  const i64 c1 = std::min<i64>(voxel::lastCentreAtOrBelow(frame_.toFixed(hi.x, 0)), window_.colHi - 1);
+  const i64 r0 = std::max<i64>(voxel::firstCentreAtOrAbove(frame_.toFixed(lo.y, 1)), window_.rowLo);
+  const i64 r1 = std::min<i64>(voxel::lastCentreAtOrBelow(frame_.toFixed(hi.y, 1)), window_.rowHi - 1);
+  // The highest top anything in the box can give: the layers strictly
+  // below its highest point.
+  const i64 top = voxel::firstCentreAtOrAbove(frame_.toFixed(hi.z, 2)) - 1;
+  for (i64 row = r0; row <= r1; ++row)
+    for (i64 col = c0; col <= c1; ++col)
+      if (top_[std::size_t(row - window_.rowLo) * window_.width() + (col - window_.colLo)] < top) return true;
+  return false;
+}
+
 std::int64_t SupportMap::fillLayer(std::int32_t layer, std::span<std::uint8_t> slots, std::uint8_t supportSlot) const {
   std::int64_t filled = 0;
   for (std::size_t v = 0; v < slots.size(); ++v)

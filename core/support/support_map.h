@@ -31,6 +31,11 @@ class SupportMap {
   // is printed without holding all of it.
   void addTriangles(std::span<const std::array<glm::dvec3, 3>> triangles);
 
+  // Whether geometry inside `lo`..`hi` (printer mm) could raise the top of
+  // any column under it: false once every such column already has a top at
+  // or above the box.
+  bool couldRaise(const glm::dvec3& lo, const glm::dvec3& hi) const;
+
   const ColumnWindow& window() const { return window_; }
   // Highest populated layer of local column (x, y), or -1 for none.
   std::int32_t top(std::int32_t x, std::int32_t y) const { return top_[std::size_t(y) * window_.width() + x]; }

@@ -140,6 +140,52 @@ TEST(Displacement, ADisplacedSurfaceMayNotLeaveTheBuildVolume) {
   }
 }
 
+TEST(Displacement, SupportFillsExactlyBelowTheDisplacedSurface) {
+  // A ball above the plate, grown 2 mm by its fablet: every empty voxel
+  // below the highest material of its column is support, nothing else is,
+  // and columns only the displaced surface covers get support too.
+  world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
+  w.printer.supportMaterialId = 3;
+  w.addObject(fabletObject(w, "ball", "icosphere.obj", 8, {20, 20, 15}, "Offset.ofl",
+                           {{"body", "a"}, {"amount", 2.0}}));
+  engine::RenderOptions options;
+  options.dither = "threshold";
+  options.support = true;
+  options.stages = runtime()->stageFactory();
+  testing::MemorySink sink;
+  engine::render(w, options, sink);
+  const int support = w.printer.slotOf(3), body = w.printer.slotOf(1);
+  int columns = 0, wrong = 0, beyondBase = 0, stray = 0;
+  for (int j = 0; j < sink.info().height; ++j)
+    for (int i = 0; i < sink.info().width; ++i) {
+      const int col = i + sink.info().originVoxel[0], row = j + sink.info().originVoxel[1];
+      int top = -1;
+      for (const auto& [layer, slots] : sink.layers())
+        if (sink.at(col, row, layer) == body) top = std::max(top, layer);
+      if (top < 0) {
+        // The depth map records surface crossings: a column that grazes
+        // the surface at the silhouette without holding a voxel centre
+        // inside still gets support below the crossing.
+        bool any = false;
+        for (const auto& [layer, slots] : sink.layers()) any |= sink.at(col, row, layer) != 0;
+        stray += any;
+        continue;
+      }
+      ++columns;
+      const double x = (col + 0.5) * 0.254 - 20, y = (row + 0.5) * 0.254 - 20;
+      beyondBase += x * x + y * y > 8.2 * 8.2;  // outside the undisplaced ball's footprint
+      for (const auto& [layer, slots] : sink.layers()) {
+        const int s = sink.at(col, row, layer);
+        wrong += layer < top ? (s != body && s != support) : layer > top && s != 0;
+      }
+    }
+  EXPECT_GT(columns, 3000);
+  EXPECT_GT(beyondBase, 1000);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_LE(stray, columns / 50);
+  EXPECT_GT(sink.count(support), 10000);
+}
+
 // The insect in amber (thesis Fig. 7-2): a displaced insect of higher
 // priority inside a block of amber.
 world::FabWorld amber(bool withInsect, bool withAmber) {

@@ -78,17 +78,23 @@ void SlicePreview::schedule() {
 void SlicePreview::runJob(const Job& job, SlicePreview* self) {
   const std::uint64_t generation = job.generation;
   try {
-    const int count = printLayerCount(*job.world);
-    QMetaObject::invokeMethod(self, [self, generation, count] {
-      if (generation != self->generation_ || count == self->layerCount_) return;
-      self->layerCount_ = count;
-      Q_EMIT self->layerCountChanged(count);
-      if (self->visible_ >= count) self->showLayer(count - 1);
-    }, Qt::QueuedConnection);
+    auto publish = [self, generation](int count) {
+      QMetaObject::invokeMethod(self, [self, generation, count] {
+        if (generation != self->generation_ || count == self->layerCount_) return;
+        self->layerCount_ = count;
+        Q_EMIT self->layerCountChanged(count);
+        if (self->visible_ >= count) self->showLayer(count - 1);
+      }, Qt::QueuedConnection);
+    };
+    // The mesh extent first, since it is cheap; a displaced surface can
+    // reach further, and the first rendered slice carries the real count.
+    int count = printLayerCount(*job.world);
+    publish(count);
     for (int layer : job.layers) {
       job.cancel->throwIfCancelled();
       if (layer >= count) continue;
       auto rendered = std::make_shared<SliceResult>(renderSlice(*job.world, layer, job.stages, *job.cancel));
+      if (rendered->layerCount != count) publish(count = rendered->layerCount);
       rendered->generation = generation;
       std::shared_ptr<const SliceResult> slice = std::move(rendered);
       QMetaObject::invokeMethod(self, [self, generation, slice] { self->deliver(generation, slice); },
