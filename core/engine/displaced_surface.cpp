@@ -23,8 +23,8 @@ constexpr std::size_t kPatchesPerBatch = 256;
 }  // namespace
 
 DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
-                                   std::size_t cacheBytes)
-    : phase_(phase), frame_(frame), cacheBytes_(cacheBytes), bound_(phase.bound()),
+                                   const CancelToken* cancel, std::size_t cacheBytes)
+    : phase_(phase), frame_(frame), cancel_(cancel), cacheBytes_(cacheBytes), bound_(phase.bound()),
       patchEdge_(kPatchMicroEdges * phase.microEdge()) {
   const tessellate::SurfaceFrames& frames = phase.frames();
   const std::size_t T = frames.triangleCount();
@@ -161,6 +161,7 @@ void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<te
   std::vector<std::vector<std::array<glm::dvec3, 3>>> displaced;
   std::vector<std::array<glm::dvec3, 3>> flat;
   for (;;) {
+    if (cancel_) cancel_->throwIfCancelled();
     patches.clear();
     // Batches of patches, not base triangles: a patch holds at most about
     // 2 * 32^2 micro triangles, so a batch's memory is bounded whatever

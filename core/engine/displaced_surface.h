@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "core/common/cancel.h"
 #include "core/geometry/triangle_mesh.h"
 #include "core/tessellate/micro_patch.h"
 #include "core/tessellate/surface_phase.h"
@@ -25,7 +26,9 @@ namespace openfab::engine {
 
 class DisplacedSurface {
  public:
-  DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
+  // `cancel`, when set, is polled between batches of the passes over the
+  // whole surface (the box here, the support map), which can take seconds.
+  DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame, const CancelToken* cancel = nullptr,
                    std::size_t cacheBytes = std::size_t(64) << 20);
 
   // The box of the displaced surface itself (mm), so slice counts and
@@ -80,6 +83,7 @@ class DisplacedSurface {
 
   tessellate::SurfacePhase& phase_;
   voxel::VoxelFrame frame_;
+  const CancelToken* cancel_;
   std::size_t cacheBytes_;
   double bound_;
   geometry::Box3 box_;

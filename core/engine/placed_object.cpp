@@ -18,8 +18,9 @@ bool displaces(const PlacedObject& p) {
 
 // Places a part whose surface phase displaces it: the displaced surface
 // must stay inside the build volume, as the mesh itself must.
-void placeDisplaced(const world::FabWorld& world, const voxel::VoxelFrame& frame, PlacedObject& p) {
-  p.displaced = std::make_unique<DisplacedSurface>(*p.stage->surfacePhase(), frame);
+void placeDisplaced(const world::FabWorld& world, const voxel::VoxelFrame& frame, PlacedObject& p,
+                    const CancelToken* cancel) {
+  p.displaced = std::make_unique<DisplacedSurface>(*p.stage->surfacePhase(), frame, cancel);
   const geometry::Box3& box = p.displaced->box();
   for (int a = 0; a < 3; ++a) {
     const double eps = 1e-9 * world.printer.buildVolumeMm[a];
@@ -86,7 +87,7 @@ std::unique_ptr<VolumeStage> makeConstantStage(const world::FabWorld& world, con
 }
 
 std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel::VoxelFrame& frame,
-                                       const StageFactory& stages) {
+                                       const StageFactory& stages, const CancelToken* cancel) {
   struct Part {
     int object;
     std::optional<int> material;
@@ -125,7 +126,7 @@ std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel
   });
   // Displaced parts run their surface phase on the device, one at a time.
   for (auto& p : placed)
-    if (displaces(p)) placeDisplaced(world, frame, p);
+    if (displaces(p)) placeDisplaced(world, frame, p, cancel);
   std::stable_sort(placed.begin(), placed.end(), [](const auto& a, const auto& b) { return a.priority > b.priority; });
   return placed;
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/cancel.h"
 #include "core/engine/displaced_surface.h"
 #include "core/engine/volume_stage.h"
 #include "core/voxel/fixed_triangle.h"
@@ -49,8 +50,9 @@ std::unique_ptr<VolumeStage> makeConstantStage(const world::FabWorld&, const wor
 // first, then declaration order (an earlier object wins a tie). An object
 // whose 3MF shape carries base materials and that has a material_map
 // becomes one part per base material, each voxelized as its own solid.
+// `cancel` is polled while displaced surfaces are measured.
 std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel::VoxelFrame& frame,
-                                       const StageFactory& stages);
+                                       const StageFactory& stages, const CancelToken* cancel = nullptr);
 
 voxel::VoxelFrame frameOf(const world::Printer& printer);
 

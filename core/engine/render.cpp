@@ -68,7 +68,7 @@ class Renderer {
   output::RenderStats run() {
     const auto start = Clock::now();
     const voxel::VoxelFrame frame = frameOf(world_.printer);
-    objects_ = placeObjects(world_, frame, options_.stages);
+    objects_ = placeObjects(world_, frame, options_.stages, options_.cancel);
     if (objects_.size() > 0xfffe) throw InputError(label(), "more than 65534 object parts");
     for (const auto& o : objects_) ledger_.add(o.bytes() + o.stage->bytes());
     extent_ = printExtent(objects_);
