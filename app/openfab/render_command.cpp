@@ -128,6 +128,14 @@ void runRender(const RenderArgs& args) {
                  stats.threads, humanSeconds(stats.firstSliceSeconds).c_str(),
                  humanBytes(double(stats.peakResidentBytes)).c_str(), humanBytes(double(stats.peakEngineBytes)).c_str());
   }
+  if (stats.openRows > 0)
+    std::fprintf(stderr, "warning: %lld voxel rows crossed a surface an odd number of times (an open mesh) and stayed empty\n",
+                 static_cast<long long>(stats.openRows));
+  if (stats.clampedDisplacements > 0)
+    std::fprintf(stderr,
+                 "warning: %lld displaced points went further than their object's displacement_bound and were held to "
+                 "it; raise the bound to print the fablet's full displacement\n",
+                 static_cast<long long>(stats.clampedDisplacements));
   std::printf("slices: %s\n", std::filesystem::absolute(args.output).lexically_normal().string().c_str());
 }
 

@@ -3,10 +3,10 @@
 // (thesis §6.1 "Tessellate shape", "Surface fablet phase"): base triangles
 // enter in order of their lowest reachable layer, are cut into patches,
 // and each patch is tessellated into micropolygons, displaced by the
-// surface phase and snapped for voxelization when a slab first reaches it.
-// Patches that straddle the slab boundary are cached for the next slab;
-// the rest are dropped once the stream has passed them, so memory follows
-// the slab's cross-section, not the object's size. A fixed cap bounds the
+// surface phase and snapped for voxelization when the stream first reaches
+// it. Patches that straddle the end of a band of layers are cached for the
+// next band; the rest are dropped once the stream has passed them, so
+// memory follows the print's cross-section, not the object's size. A fixed cap bounds the
 // cache: beyond it the oldest entries are evicted and recomputed if a
 // later slab needs them again.
 #include <array>

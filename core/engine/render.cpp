@@ -186,6 +186,8 @@ class Renderer {
     stats.ditherQuality = quality_.toJson();
     stats.wallSeconds = seconds(start);
     for (const LayerScratch& s : scratch_) stats.openRows += s.openRows;
+    for (const auto& o : objects_)
+      if (o.displaced) stats.clampedDisplacements += o.displaced->clampedPoints();
     stats.peakEngineBytes = ledger_.peak();
     stats.peakResidentBytes = peakResidentBytes();
     sink_.finish(stats);

@@ -14,7 +14,8 @@ inline nlohmann::json toJson(const RenderStats& stats) {
           {"peak_engine_bytes", stats.peakEngineBytes},
           {"peak_resident_bytes", stats.peakResidentBytes},
           {"threads", stats.threads},
-          {"open_rows", stats.openRows}};
+          {"open_rows", stats.openRows},
+          {"clamped_displacements", stats.clampedDisplacements}};
 }
 
 }  // namespace openfab::output

@@ -49,6 +49,10 @@ struct RenderStats {
   // Voxel rows that crossed a surface an odd number of times: each is a
   // hole in a mesh (or a crack in a displaced surface) and stays empty.
   std::int64_t openRows = 0;
+  // Micro vertices whose displacement was longer than their object's
+  // displacement bound and was shortened to it (the user's bound was too
+  // small for the fablet).
+  std::int64_t clampedDisplacements = 0;
   // Dither quality report (per material target vs achieved fraction and
   // local error over 8x8 and 8x8x8 windows); null when not computed.
   nlohmann::json ditherQuality;

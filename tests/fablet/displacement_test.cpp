@@ -70,6 +70,8 @@ TEST(Displacement, ASmallerUserBoundWinsAndHoldsTheSurfaceToIt) {
   const double volume = r.sink->count(1) * testing::voxelVolumeMm3(w.printer);
   const double analytic = 4.0 / 3.0 * kPi * std::pow(10.5, 3);
   EXPECT_NEAR(volume, analytic, 0.01 * analytic);
+  EXPECT_GT(r.stats.clampedDisplacements, 1000);  // every micro vertex wanted 2 mm
+  EXPECT_EQ(test::renderThreshold(offsetSphere(2.0)).stats.clampedDisplacements, 0);
 }
 
 TEST(Displacement, TheIntervalBoundContainsEverySampledDisplacement) {
