@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -22,6 +23,8 @@ FabletSurfacePhase::FabletSurfacePhase(std::shared_ptr<const tessellate::Surface
       surface_(std::move(surface)),
       outStride_(fablet.reflection.at("surface").at("output_stride_words")),
       quads_(fablet.reflection.at("surface").at("requires_subgroup_quad").get<bool>()),
+      fablet_(fablet.name),
+      where_(where),
       microEdge_(microEdge),
       inferred_(interval ? inferBound(*interval) : std::numeric_limits<double>::infinity()) {
   bound_ = std::min(inferred_, userBound.value_or(std::numeric_limits<double>::infinity()));
@@ -91,6 +94,12 @@ void FabletSurfacePhase::displace(std::span<const tessellate::SurfacePoint> poin
     for (std::size_t k = 0; k < count; ++k) {
       const std::uint32_t* r = result.data() + k * lanes * outStride_;
       out[first + k] = glm::dvec3(std::bit_cast<float>(r[0]), std::bit_cast<float>(r[1]), std::bit_cast<float>(r[2]));
+      if (!std::isfinite(out[first + k].x) || !std::isfinite(out[first + k].y) || !std::isfinite(out[first + k].z)) {
+        const glm::dvec3 at = frames_->position(points[first + k]);
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "at (%.3f, %.3f, %.3f) mm", at.x, at.y, at.z);
+        throw InputError(where_, "fablet " + fablet_ + ", @Surface: the displacement is not a finite number " + buf);
+      }
     }
   }
 }

@@ -32,6 +32,8 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
   const tessellate::SurfaceFrames& frames() const override { return *frames_; }
   double bound() const override { return bound_; }
   double microEdge() const override { return microEdge_; }
+  // Throws an InputError naming the object and the point when the fablet
+  // returns a displacement that is not a finite number.
   void displace(std::span<const tessellate::SurfacePoint> points, std::span<glm::dvec3> out) override;
 
   // The bound the interval kernel inferred (infinity without one).
@@ -46,6 +48,7 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
   std::unique_ptr<Kernel> surface_;
   std::uint32_t outStride_ = 0;
   bool quads_ = false;  // the kernel takes derivatives: run points as 2x2 quads
+  std::string fablet_, where_;
   double microEdge_;
   double inferred_;
   double bound_;

@@ -128,6 +128,26 @@ TEST(Displacement, AnUnboundableSurfaceNeedsTheUsersBound) {
   EXPECT_DOUBLE_EQ(runtime()->makeStage(w, w.objects[0], {})->surfacePhase()->bound(), 1.0);
 }
 
+TEST(Displacement, ANonFiniteDisplacementIsAnErrorNamingTheObject) {
+  const auto path = test::writeFablet("Inf.ofl",
+                                      "fablet Inf { @uniform { Material a; float zero; }\n"
+                                      "@Surface(@varying { SurfaceAttributes attr }) { return attr.n / zero; }\n"
+                                      "@Volume(@varying { VolumeAttributes attr }) { MaterialComposition mc; mc.Set(a, 1); return mc; } }\n");
+  world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
+  world::Object o = fabletObject(w, "ball", "icosphere.obj", 10, {20, 20, 20}, "Offset.ofl", {{"a", "a"}, {"zero", 0.0}});
+  o.fablet->path = path;
+  o.fablet->displacementBoundMm = 1.0;
+  w.addObject(o);
+  try {
+    test::renderThreshold(w);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
+    EXPECT_NE(what.find("not a finite number"), std::string::npos) << what;
+  }
+}
+
 TEST(Displacement, ADisplacedSurfaceMayNotLeaveTheBuildVolume) {
   world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
   w.addObject(fabletObject(w, "ball", "icosphere.obj", 10, {20, 20, 10.5}, "Offset.ofl",
