@@ -46,6 +46,17 @@ world::FabWorld offsetSphere(double amount, std::optional<double> userBound = st
   return w;
 }
 
+// The message of the InputError `run` throws ("no error" if none).
+template <class F>
+std::string errorOf(F run) {
+  try {
+    run();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(Displacement, OffsetSphereKeepsTheAnalyticVolumeAndStaysClosed) {
   for (double amount : {2.0, -3.0, 0.4}) {
     SCOPED_TRACE(amount);
@@ -115,15 +126,10 @@ TEST(Displacement, AnUnboundableSurfaceNeedsTheUsersBound) {
   world::Object o = fabletObject(w, "ball", "icosphere.obj", 10, {20, 20, 20}, "Offset.ofl", {{"a", "a"}});
   o.fablet->path = path;
   w.addObject(o);
-  try {
-    runtime()->makeStage(w, w.objects[0], {});
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
-    EXPECT_NE(what.find("fbm()"), std::string::npos) << what;
-    EXPECT_NE(what.find("\"displacement_bound\""), std::string::npos) << what;
-  }
+  const std::string what = errorOf([&] { runtime()->makeStage(w, w.objects[0], {}); });
+  EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
+  EXPECT_NE(what.find("fbm()"), std::string::npos) << what;
+  EXPECT_NE(what.find("\"displacement_bound\""), std::string::npos) << what;
   w.objects[0].fablet->displacementBoundMm = 1.0;
   EXPECT_DOUBLE_EQ(runtime()->makeStage(w, w.objects[0], {})->surfacePhase()->bound(), 1.0);
 }
@@ -138,28 +144,18 @@ TEST(Displacement, ANonFiniteDisplacementIsAnErrorNamingTheObject) {
   o.fablet->path = path;
   o.fablet->displacementBoundMm = 1.0;
   w.addObject(o);
-  try {
-    test::renderThreshold(w);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
-    EXPECT_NE(what.find("not a finite number"), std::string::npos) << what;
-  }
+  const std::string what = errorOf([&] { test::renderThreshold(w); });
+  EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
+  EXPECT_NE(what.find("not a finite number"), std::string::npos) << what;
 }
 
 TEST(Displacement, ADisplacedSurfaceMayNotLeaveTheBuildVolume) {
   world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
   w.addObject(fabletObject(w, "ball", "icosphere.obj", 10, {20, 20, 10.5}, "Offset.ofl",
                            {{"body", "a"}, {"amount", 1.0}}));
-  try {
-    test::renderThreshold(w);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
-    EXPECT_NE(what.find("leaves the build volume along z"), std::string::npos) << what;
-  }
+  const std::string what = errorOf([&] { test::renderThreshold(w); });
+  EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
+  EXPECT_NE(what.find("leaves the build volume along z"), std::string::npos) << what;
 }
 
 TEST(Displacement, SupportFillsExactlyBelowTheDisplacedSurface) {
