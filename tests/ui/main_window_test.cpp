@@ -141,6 +141,20 @@ class MainWindowTest : public QObject {
     saveScreenshot(window, "studio_default_sample_support_map");
   }
 
+  // A displaced surface can reach above its mesh (the cube's faces move
+  // 2 mm out: 56 layers, not the mesh's 48). The slider follows the
+  // rendered print, and the top layer shows the displaced face.
+  void sliceCountFollowsTheDisplacedSurface() {
+    MainWindow window(kBestDevice);
+    QVERIFY(showWithWorld(window, kData + "offset-cube.fab"));
+    QVERIFY(QTest::qWaitFor([&] { return window.preview()->layerCount() == 56; }, kSliceTimeoutMs));
+    window.showLayer(55);
+    QVERIFY(waitForSlice(window, 55));
+    const auto top = window.shownSlice();
+    // The top face itself: 10 x 10 mm at 0.254 mm voxels, about 1550.
+    QVERIFY(countSlot(*top, top->printer.slotOf(1)) > 1200);
+  }
+
   // Typing in the fablet editor re-renders the slice with the new text
   // once typing pauses and the compile finishes, before anything is saved.
   // veins() is the voxel's share of the light material; halving it darkens

@@ -11,6 +11,7 @@ class RecordingStage final : public engine::VolumeStage {
       : inner_(std::move(inner)), recorder_(recorder) {}
   int maxMaterials() const override { return inner_->maxMaterials(); }
   std::size_t bytes() const override { return inner_->bytes(); }
+  tessellate::SurfacePhase* surfacePhase() override { return inner_->surfacePhase(); }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override {
     inner_->evaluate(batch, out);
     recorder_.record(batch, out);

@@ -70,7 +70,8 @@ void SlicePreview::schedule() {
     return;  // the watcher's finished() schedules again
   }
   if (wanted.empty() || failedGeneration_ == generation_) return;
-  Job job{generation_, world_, stages_, wanted, std::make_shared<CancelToken>()};
+  Job job{generation_, world_, stages_, wanted, std::make_shared<CancelToken>(),
+          countedGeneration_ == generation_ ? layerCount_ : 0};
   running_ = job;
   watcher_.setFuture(QtConcurrent::run([job, this] { runJob(job, this); }));
 }
@@ -78,23 +79,26 @@ void SlicePreview::schedule() {
 void SlicePreview::runJob(const Job& job, SlicePreview* self) {
   const std::uint64_t generation = job.generation;
   try {
-    auto publish = [self, generation](int count) {
-      QMetaObject::invokeMethod(self, [self, generation, count] {
-        if (generation != self->generation_ || count == self->layerCount_) return;
+    auto publish = [self, generation](int count, bool rendered) {
+      QMetaObject::invokeMethod(self, [self, generation, count, rendered] {
+        if (generation != self->generation_) return;
+        if (rendered) self->countedGeneration_ = generation;
+        if (count == self->layerCount_) return;
         self->layerCount_ = count;
         Q_EMIT self->layerCountChanged(count);
         if (self->visible_ >= count) self->showLayer(count - 1);
       }, Qt::QueuedConnection);
     };
-    // The mesh extent first, since it is cheap; a displaced surface can
-    // reach further, and the first rendered slice carries the real count.
-    int count = printLayerCount(*job.world);
-    publish(count);
+    // Until a slice of this generation says otherwise, the mesh extent
+    // (cheap); a displaced surface can reach further, and each rendered
+    // slice carries the print's real count.
+    int count = job.knownCount;
+    if (count == 0) publish(count = printLayerCount(*job.world), false);
     for (int layer : job.layers) {
       job.cancel->throwIfCancelled();
       if (layer >= count) continue;
       auto rendered = std::make_shared<SliceResult>(renderSlice(*job.world, layer, job.stages, *job.cancel));
-      if (rendered->layerCount != count) publish(count = rendered->layerCount);
+      publish(count = rendered->layerCount, true);
       rendered->generation = generation;
       std::shared_ptr<const SliceResult> slice = std::move(rendered);
       QMetaObject::invokeMethod(self, [self, generation, slice] { self->deliver(generation, slice); },

@@ -59,6 +59,7 @@ class SlicePreview : public QObject {
     engine::StageFactory stages;
     std::vector<int> layers;  // visible first, then neighbours
     std::shared_ptr<CancelToken> cancel;
+    int knownCount = 0;       // the print's slice count, once a slice of this generation told it
   };
 
   void schedule();
@@ -72,6 +73,9 @@ class SlicePreview : public QObject {
   std::uint64_t generation_ = 0;
   // A generation whose render failed is not retried until the next edit.
   std::uint64_t failedGeneration_ = 0;
+  // The generation whose rendered slices gave layerCount_ (a displaced
+  // surface can make the print taller than the mesh extent).
+  std::uint64_t countedGeneration_ = 0;
   int visible_ = 0;
   int layerCount_ = 0;
   std::map<int, std::shared_ptr<const SliceResult>> cache_;
