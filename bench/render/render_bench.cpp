@@ -17,13 +17,12 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bench/armadillo_world.h"
 #include "core/common/atomic_file.h"
 #include "core/common/memory.h"
 #include "core/engine/render.h"
 #include "core/fablet/fablet_runtime.h"
-#include "core/geometry/mesh_reader.h"
 #include "core/output/png_stack_sink.h"
-#include "core/world/transform.h"
 #include "core/world/world_file.h"
 
 namespace {
@@ -59,30 +58,6 @@ void scaleWorld(openfab::world::FabWorld& w, double sizeMm) {
   w.printer.buildVolumeMm = {room, room, room};
 }
 
-// The armadillo `heightIn` inches tall at 300 DPI, `liftMm` above the
-// plate, in material "a" or through `fablet` (materials "a" and "b").
-openfab::world::FabWorld armadilloWorld(const std::string& mesh, double heightIn, double liftMm,
-                                        const std::string& fablet, const std::string& uniforms) {
-  using namespace openfab;
-  world::FabWorld w;
-  w.printer.dpiX = w.printer.dpiY = 300;
-  w.printer.layerThicknessMm = 25.4 / 300;
-  w.printer.buildVolumeMm = {400, 400, 400};
-  w.addMaterial(1, "a", {240, 240, 240});
-  w.addMaterial(2, "b", {40, 40, 40});
-  const int shape = w.addShape("armadillo", geometry::readMeshFile(mesh), mesh);
-  world::Object o;
-  o.name = "armadillo";
-  o.shape = shape;
-  if (fablet.empty()) o.materialId = 1;
-  else o.fablet = world::FabletBinding{fablet, nlohmann::json::parse(uniforms)};
-  const nlohmann::json transform = {{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", heightIn * 25.4}, {"place_at", {200, 200}},
-                                     {"translate", {0, 0, liftMm}}};
-  o.transform = world::parseTransform(transform, *w.shapes[shape].mesh, world::JsonFields(nlohmann::json::object(), "bench"));
-  w.addObject(o);
-  return w;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,7 +91,9 @@ int main(int argc, char** argv) {
     scaleWorld(w, heightIn * 25.4);
     mesh = worldFile;
   } else {
-    w = armadilloWorld(mesh, heightIn, liftMm, fablet, uniforms);
+    std::optional<world::FabletBinding> binding;
+    if (!fablet.empty()) binding = world::FabletBinding{fablet, nlohmann::json::parse(uniforms)};
+    w = bench::armadilloWorld(mesh, heightIn * 25.4, 400, liftMm, binding);
   }
   w.validate();
 

@@ -7,15 +7,14 @@
 
 #include <numeric>
 
+#include "bench/armadillo_world.h"
 #include "core/dither/ditherer.h"
 #include "core/engine/placed_object.h"
 #include "core/fablet/fablet_runtime.h"
 #include "core/fablet/nearest_cells.h"
 #include "core/fablet/nearest_surface.h"
-#include "core/geometry/mesh_reader.h"
 #include "core/output/png_encode.h"
 #include "core/voxel/parity_voxelizer.h"
-#include "core/world/transform.h"
 
 namespace {
 
@@ -23,23 +22,8 @@ using namespace openfab;
 
 // The armadillo 3 inches tall at 300 DPI, in the middle of a build volume.
 const world::FabWorld& armadilloWorld() {
-  static const world::FabWorld w = [] {
-    world::FabWorld world;
-    world.printer.dpiX = world.printer.dpiY = 300;
-    world.printer.layerThicknessMm = 25.4 / 300;
-    world.printer.buildVolumeMm = {200, 200, 200};
-    world.addMaterial(1, "a", {240, 240, 240});
-    world.addMaterial(2, "b", {40, 40, 40});
-    const std::string mesh = std::string(OPENFAB_SOURCE_DIR) + "/samples/meshes/armadillo-closed-29k.obj";
-    world::Object o;
-    o.name = "armadillo";
-    o.shape = world.addShape("armadillo", geometry::readMeshFile(mesh), mesh);
-    o.transform = world::parseTransform({{"rotate_deg", {90, 0, 0}}, {"fit_height_mm", 76.2}, {"place_at", {100, 100}}},
-                                        *world.shapes[0].mesh, world::JsonFields(nlohmann::json::object(), "bench"));
-    o.materialId = 1;
-    world.addObject(o);
-    return world;
-  }();
+  static const world::FabWorld w =
+      bench::armadilloWorld(std::string(OPENFAB_SOURCE_DIR) + "/samples/meshes/armadillo-closed-29k.obj", 76.2, 200);
   return w;
 }
 
