@@ -5,11 +5,13 @@
 // bench/run-suite.sh writes their JSON to bench/results/stages.json.
 #include <benchmark/benchmark.h>
 
+#include <functional>
 #include <numeric>
 
 #include "bench/armadillo_world.h"
 #include "core/dither/ditherer.h"
 #include "core/engine/placed_object.h"
+#include "core/fablet/displaced_nearest.h"
 #include "core/fablet/fablet_runtime.h"
 #include "core/fablet/nearest_cells.h"
 #include "core/fablet/nearest_surface.h"
@@ -57,36 +59,76 @@ BENCHMARK(VoxelizeLayer)->Unit(benchmark::kMillisecond);
 // Exact nearest-surface queries for a block of 64 rows x 8 layers through
 // the armadillo's middle (one layer of cells), the cells' construction
 // included, as a slab pays it.
-void NearestCellsBlock(benchmark::State& state) {
-  const world::FabWorld& w = armadilloWorld();
-  std::vector<glm::vec3> positions;
-  for (const auto& p : w.placedPositions(w.objects[0])) positions.emplace_back(p);
-  const fablet::NearestSurface surface(positions, w.shapes[0].mesh->triangles);
-  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
-  const auto placed = engine::placeObjects(w, frame, engine::makeConstantStage);
+// A block of 64 rows x 8 layers through the armadillo's middle, the voxels
+// a nearest-surface structure answers for a slab.
+std::vector<glm::ivec3> middleBlock(const world::FabWorld& w) {
+  const auto placed = engine::placeObjects(w, engine::frameOf(w.printer), engine::makeConstantStage);
   const engine::VoxelBounds& b = placed[0].bounds;
   std::vector<glm::ivec3> voxels;
   const int midRow = (b.rowLo + b.rowHi) / 2, midLayer = ((b.layerLo + b.layerHi) / 2) & ~7;
   for (int z = midLayer; z < midLayer + 8; ++z)
     for (int row = midRow - 32; row < midRow + 32; ++row)
       for (int x = b.colLo; x < b.colHi; ++x) voxels.push_back({x, row, z});
+  return voxels;
+}
+
+// Answers every voxel of `voxels` by rows, as the volume stage does, the
+// structure's preparation included (items: voxels).
+void queryBlock(benchmark::State& state, const std::function<std::unique_ptr<fablet::NearestIndex>()>& make,
+                const std::vector<glm::ivec3>& voxels) {
+  std::vector<fablet::NearestPoint> row;
   for (auto _ : state) {
-    fablet::NearestCells cells(surface, frame);
-    cells.prepare(voxels);
+    auto index = make();
+    index->prepare(voxels);
     float sum = 0;
-    for (const glm::ivec3& v : voxels) sum += cells.query(v).distance;
+    for (std::size_t i = 0; i < voxels.size();) {
+      std::size_t n = 1;
+      while (i + n < voxels.size() && voxels[i + n].y == voxels[i].y && voxels[i + n].z == voxels[i].z) ++n;
+      row.resize(n);
+      index->queryRun(voxels[i], row);
+      for (const auto& h : row) sum += h.distance;
+      i += n;
+    }
     benchmark::DoNotOptimize(sum);
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(voxels.size()));
 }
+
+void NearestCellsBlock(benchmark::State& state) {
+  const world::FabWorld& w = armadilloWorld();
+  std::vector<glm::vec3> positions;
+  for (const auto& p : w.placedPositions(w.objects[0])) positions.emplace_back(p);
+  const fablet::NearestSurface surface(positions, w.shapes[0].mesh->triangles);
+  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
+  queryBlock(state, [&] { return std::make_unique<fablet::NearestCells>(surface, frame); }, middleBlock(w));
+}
 BENCHMARK(NearestCellsBlock)->Unit(benchmark::kMillisecond);
+
+// The same block on the armadillo displaced by Spikes (0.8 mm spikes 2 mm
+// apart): candidate patches, their displacement on demand, the narrowing
+// and the micro-triangle searches (docs/fablet-runtime.md, "Displaced
+// objects").
+void DisplacedNearestBlock(benchmark::State& state) {
+  world::FabWorld w = armadilloWorld();
+  w.objects[0].materialId.reset();
+  w.objects[0].fablet = world::FabletBinding{std::string(OPENFAB_SOURCE_DIR) + "/samples/fablets/Spikes.ofl",
+                                             {{"light", "a"}, {"dark", "b"}, {"core", "a"}, {"height", 0.8},
+                                              {"period", 2.0}, {"stripe", 3.0}, {"depth", 0.8}},
+                                             std::nullopt};
+  auto stage = std::make_shared<fablet::FabletRuntime>()->makeStage(w, w.objects[0], {});
+  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
+  queryBlock(state, [&] { return std::make_unique<fablet::DisplacedNearest>(*stage->surfacePhase(), frame); },
+             middleBlock(w));
+}
+BENCHMARK(DisplacedNearestBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The Marble fablet's volume phase on 2^20 voxels of one slab.
 void MarbleVolumeStage(benchmark::State& state) {
   world::FabWorld w = armadilloWorld();
   w.objects[0].materialId.reset();
   w.objects[0].fablet = world::FabletBinding{std::string(OPENFAB_SOURCE_DIR) + "/samples/fablets/Marble.ofl",
-                                             {{"light", "a"}, {"dark", "b"}, {"scale", 0.35}, {"distortion", 5.0}}};
+                                             {{"light", "a"}, {"dark", "b"}, {"scale", 0.35}, {"distortion", 5.0}},
+                                             std::nullopt};
   auto stage = std::make_shared<fablet::FabletRuntime>()->makeStage(w, w.objects[0], {});
   engine::SlabInfo slab;
   slab.columns = 1024;

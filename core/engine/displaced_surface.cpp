@@ -1,31 +1,29 @@
 #include "core/engine/displaced_surface.h"
 
 #include <algorithm>
-#include <atomic>
 #include <numeric>
 
 #include <glm/geometric.hpp>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#include "core/tessellate/patches.h"
+#include "core/tessellate/displaced_patches.h"
 
 namespace openfab::engine {
 namespace {
 
-// Patches are cut no longer than this many micropolygons along an edge: a
-// few hundred micro triangles per cache entry, and a patch's height a
-// small part of a slab.
-constexpr double kPatchMicroEdges = 32.0;
 // Patches displaced together outside the stream (box, support map).
 constexpr std::size_t kPatchesPerBatch = 256;
+
+// Frees a vector's memory. (`v = {}` would assign an empty initializer
+// list and keep the capacity, which the cache counts as freed.)
+void release(std::vector<voxel::FixedTriangle>& v) { std::vector<voxel::FixedTriangle>().swap(v); }
 
 }  // namespace
 
 DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
                                    const CancelToken* cancel, std::size_t cacheBytes)
     : phase_(phase), frame_(frame), cancel_(cancel), cacheBytes_(cacheBytes), bound_(phase.bound()),
-      patchEdge_(kPatchMicroEdges * phase.microEdge()) {
+      patchEdge_(tessellate::patchEdge(phase)) {
   const tessellate::SurfaceFrames& frames = phase.frames();
   const std::size_t T = frames.triangleCount();
   firstLayer_.resize(T);
@@ -48,40 +46,15 @@ std::pair<int, int> DisplacedSurface::reachableLayers(const glm::dvec3& lo, cons
 
 void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patches,
                                        std::vector<std::vector<std::array<glm::dvec3, 3>>>& out) const {
-  const tessellate::SurfaceFrames& frames = phase_.frames();
-  std::vector<tessellate::MicroPatch> micro(patches.size());
-  tbb::enumerable_thread_specific<tessellate::MicroTriangulation> scratch;
-  tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
-    tessellate::tessellatePatch(frames, patches[k], phase_.microEdge(), scratch.local(), micro[k]);
-  });
-  std::vector<std::size_t> offset(patches.size() + 1, 0);
-  for (std::size_t k = 0; k < patches.size(); ++k) offset[k + 1] = offset[k] + micro[k].points.size();
-  std::vector<tessellate::SurfacePoint> points(offset.back());
-  for (std::size_t k = 0; k < patches.size(); ++k)
-    std::copy(micro[k].points.begin(), micro[k].points.end(), points.begin() + offset[k]);
-
-  std::vector<glm::dvec3> moved(points.size());
-  phase_.displace(points, moved);
-  std::atomic<std::int64_t> clamped{0};
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
-    glm::dvec3 d = moved[i];
-    const double length = glm::length(d);
-    if (length > bound_) {
-      // Longer than the bound: the streaming (object bounds, working sets,
-      // the support map) assumed the bound, so the surface is held to it.
-      d *= bound_ / length;
-      clamped.fetch_add(1, std::memory_order_relaxed);
-    }
-    moved[i] = frames.position(points[i]) + d;
-  });
-  clamped_ += clamped.load();
-
+  tessellate::DisplacedPatches displaced;
+  tessellate::displacePatches(phase_, patches, displaced);
+  clamped_ += displaced.clamped;
   out.resize(patches.size());
   tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
     out[k].clear();
-    out[k].reserve(micro[k].triangles.size());
-    for (const auto& tri : micro[k].triangles)
-      out[k].push_back({moved[offset[k] + tri[0]], moved[offset[k] + tri[1]], moved[offset[k] + tri[2]]});
+    out[k].reserve(displaced.micro[k].triangles.size());
+    for (const auto& tri : displaced.micro[k].triangles)
+      out[k].push_back({displaced.position(k, tri[0]), displaced.position(k, tri[1]), displaced.position(k, tri[2])});
   });
 }
 
@@ -142,14 +115,14 @@ const std::vector<voxel::FixedTriangle>& DisplacedSurface::trianglesFor(int firs
   for (ActivePatch& a : active_)
     if (a.cached && a.lastLayer <= last) {
       cachedBytes_ -= a.triangles.capacity() * sizeof(voxel::FixedTriangle);
-      a.triangles = {};
+      release(a.triangles);
       a.cached = false;
     }
   std::sort(kept.begin(), kept.end(), [](auto* a, auto* b) { return a->admitted < b->admitted; });
   for (ActivePatch* a : kept) {
     if (cachedBytes_ <= cacheBytes_) break;
     cachedBytes_ -= a->triangles.capacity() * sizeof(voxel::FixedTriangle);
-    a->triangles = {};
+    release(a->triangles);
     a->cached = false;
   }
   return slab_;

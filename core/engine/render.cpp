@@ -70,7 +70,8 @@ class Renderer {
     const voxel::VoxelFrame frame = frameOf(world_.printer);
     objects_ = placeObjects(world_, frame, options_.stages, options_.cancel);
     if (objects_.size() > 0xfffe) throw InputError(label(), "more than 65534 object parts");
-    for (const auto& o : objects_) ledger_.add(o.bytes() + o.stage->bytes());
+    for (const auto& o : objects_) ledger_.add(o.bytes());
+    trackCacheBytes({});
     extent_ = printExtent(objects_);
     if (extent_.voxels.empty()) throw InputError(label(), "the print is empty: no object covers a voxel centre");
 
@@ -230,14 +231,16 @@ class Renderer {
             [&](DisplacedSurface::TriangleBatch b) { support_->addTriangles(b); });
   }
 
-  // The displaced surfaces' caches change size slab by slab.
-  void trackDisplacedBytes(const std::vector<ActiveObject>& working) {
+  // Volume stages (kernel buffers, nearest-surface caches) and the
+  // displaced surfaces of the working set change size slab by slab.
+  void trackCacheBytes(const std::vector<ActiveObject>& working) {
     std::size_t bytes = 0;
+    for (const auto& o : objects_) bytes += o.stage->bytes();
     for (const auto& a : working)
       if (a.object->displaced) bytes += a.object->displaced->bytes();
     ledger_.add(bytes);
-    ledger_.release(displacedBytes_);
-    displacedBytes_ = bytes;
+    ledger_.release(cacheBytes_);
+    cacheBytes_ = bytes;
   }
 
   // Voxelizes the slab's layers in parallel, then runs the volume stages
@@ -256,7 +259,7 @@ class Renderer {
       const int z1 = std::min(z0 + step, slab_.layers);
       for (auto& a : working)
         if (a.object->displaced) a.sweep(slab_.firstLayer + z0, slab_.firstLayer + z1 - 1);
-      trackDisplacedBytes(working);
+      trackCacheBytes(working);
       tbb::parallel_for(z0, z1, [&](int z) {
         // A cancel skips the rest of the slab; run() throws before output.
         if (options_.cancel && options_.cancel->cancelled()) return;
@@ -271,6 +274,7 @@ class Renderer {
       for (int z = 0; z < slab_.layers; ++z) batch.insert(batch.end(), spans[z][k].begin(), spans[z][k].end());
       if (!batch.empty()) working[k].object->stage->evaluate({slab_, batch}, mixtures_);
     }
+    trackCacheBytes(working);
     const dither::SlabShape shape{slab_.columns, slab_.rows, slab_.layers, slab_.firstLayer};
     const std::span<std::uint8_t> slots(slots_.data(), layerVoxels * slab_.layers);
     ditherer_->ditherSlab(mixtures_, shape, slots);
@@ -324,7 +328,7 @@ class Renderer {
   dither::DitherQuality quality_;
   std::unique_ptr<support::SupportMap> support_;
   std::uint8_t supportSlot_ = 0;
-  std::size_t displacedBytes_ = 0;
+  std::size_t cacheBytes_ = 0;
   MixtureGrid mixtures_;
   std::vector<std::uint8_t> slots_;
   tbb::enumerable_thread_specific<LayerScratch> scratch_;

@@ -104,17 +104,6 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
   auto surfaceKernel = [&](std::size_t elements) {
     return std::make_unique<Kernel>(gpu, *fablet, "surface", elements, uniforms, textures.texels);
   };
-  std::shared_ptr<const NearestSurface> surface;
-  std::shared_ptr<const NearestAttributes> attributes;
-  if (usesDistance || usesNearest) {
-    if (usesNearest) {
-      std::unique_ptr<Kernel> kernel;
-      if (fablet->surface) kernel = surfaceKernel(std::min(options_.voxelsPerDispatch, 4 * mesh.triangles.size()));
-      attributes = std::make_shared<const NearestAttributes>(*fablet, *frames, kernel.get(), where);
-    }
-    surface = std::make_shared<const NearestSurface>(std::vector<glm::vec3>(placedMm.begin(), placedMm.end()),
-                                                     mesh.triangles);
-  }
   std::unique_ptr<FabletSurfacePhase> displacement;
   if (fablet->surface) {
     // Interval bounds run once per base triangle; micro vertices run as
@@ -131,9 +120,22 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
                                                         std::move(interval), microEdge,
                                                         object.fablet->displacementBoundMm, where);
   }
+  const bool queriesNearest = usesDistance || usesNearest;
+  std::shared_ptr<const NearestSurface> surface;
+  std::shared_ptr<const NearestAttributes> attributes;
+  if (usesNearest) {
+    std::unique_ptr<Kernel> kernel;
+    if (fablet->surface) kernel = surfaceKernel(std::min(options_.voxelsPerDispatch, 4 * mesh.triangles.size()));
+    attributes = std::make_shared<const NearestAttributes>(*fablet, *frames, kernel.get(), where);
+  }
+  // A displaced surface answers nearest queries from its micro geometry
+  // (displaced_nearest.h); the base mesh's BVH is for the others.
+  if (queriesNearest && !(displacement && displacement->bound() > 0))
+    surface = std::make_shared<const NearestSurface>(std::vector<glm::vec3>(placedMm.begin(), placedMm.end()),
+                                                     mesh.triangles);
   auto volume = std::make_unique<Kernel>(gpu, *fablet, "volume", capacity, uniforms, textures.texels);
   return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(),
-                                             usesDistance, std::move(surface), std::move(attributes),
+                                             usesDistance, queriesNearest, std::move(surface), std::move(attributes),
                                              std::move(displacement), frame);
 }
 

@@ -5,21 +5,30 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/fablet/displaced_nearest.h"
+#include "core/fablet/nearest_cells.h"
 #include "core/openfl/kernel_abi.h"
 
 namespace openfab::fablet {
 
 FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance,
-                                     std::shared_ptr<const NearestSurface> surface,
+                                     bool queriesNearest, std::shared_ptr<const NearestSurface> surface,
                                      std::shared_ptr<const NearestAttributes> attributes,
                                      std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame)
     : kernel_(std::move(volume)), capacity_(mixtureCapacity), usesDistance_(usesDistance), surface_(std::move(surface)),
       attributes_(std::move(attributes)), displacement_(std::move(displacement)), frame_(frame) {
-  if (surface_) cells_ = std::make_unique<NearestCells>(*surface_, frame_);
+  if (!queriesNearest) return;
+  // The engine voxelizes the displaced surface when the bound is positive
+  // (engine/placed_object.cpp); distances must measure to that surface.
+  if (displacement_ && displacement_->bound() > 0)
+    nearest_ = std::make_unique<DisplacedNearest>(*displacement_, frame_);
+  else
+    nearest_ = std::make_unique<NearestCells>(*surface_, frame_);
 }
 
 std::size_t FabletVolumeStage::bytes() const {
-  return kernel_->bytes() + (surface_ ? surface_->bytes() : 0) + (displacement_ ? displacement_->bytes() : 0);
+  return kernel_->bytes() + (surface_ ? surface_->bytes() : 0) + (displacement_ ? displacement_->bytes() : 0) +
+         (nearest_ ? nearest_->bytes() : 0);
 }
 
 void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) {
@@ -49,9 +58,10 @@ void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piec
   const engine::SlabInfo& slab = batch.slab;
   const std::uint32_t stride = kernel_->elementWords("nearest");
   std::uint32_t* records = kernel_->words("nearest").data();
+  std::vector<NearestPoint> hits(piece.x1 - piece.x0);
+  nearest_->queryRun({slab.originColumn + piece.x0, slab.originRow + span.row, slab.firstLayer + span.layer}, hits);
   for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
-    const NearestPoint hit =
-        cells_->query({slab.originColumn + x, slab.originRow + span.row, slab.firstLayer + span.layer});
+    const NearestPoint& hit = hits[x - piece.x0];
     std::uint32_t* r = records + (piece.first + std::size_t(x - piece.x0)) * stride;
     if (usesDistance_) {
       r[0] = std::bit_cast<std::uint32_t>(hit.point.x);
@@ -68,7 +78,7 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
                                  std::size_t voxels, engine::MixtureGrid& out) {
   const engine::SlabInfo& slab = batch.slab;
   std::int32_t* items = reinterpret_cast<std::int32_t*>(kernel_->words("items").data());
-  const bool nearest = surface_ != nullptr;
+  const bool nearest = nearest_ != nullptr;
   if (nearest) {
     // One voxel per cell a piece crosses is enough to name the cells.
     std::vector<glm::ivec3> corners;
@@ -76,10 +86,10 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
       const engine::VoxelSpan& span = batch.spans[piece.span];
       const int y = slab.originRow + span.row, z = slab.firstLayer + span.layer;
       for (std::int32_t x = slab.originColumn + piece.x0, end = slab.originColumn + piece.x1; x < end;
-           x = ((x >> NearestCells::kCellBits) + 1) << NearestCells::kCellBits)
+           x = ((x >> OctantGrid::kCellBits) + 1) << OctantGrid::kCellBits)
         corners.push_back({x, y, z});
     }
-    cells_->prepare(corners);
+    nearest_->prepare(corners);
   }
   tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
     const Piece& piece = pieces[i];

@@ -8,8 +8,9 @@
 //   1. lists the voxels chunk by chunk (the kernel's buffers hold a fixed
 //      number of voxels, so memory does not grow with the print),
 //   2. fills each voxel's nearest record when the fablet uses distance() or
-//      @nearest varyings (nearest_cells.h: exact, a few triangle tests per
-//      voxel),
+//      @nearest varyings: exact, from the base mesh (nearest_cells.h) or,
+//      when the fablet displaces the surface, from its micro geometry
+//      (displaced_nearest.h),
 //   3. runs the kernel on the device (a GPU, or lavapipe on the CPU),
 //   4. copies the compositions into the slab's mixture grid.
 // Voxels are processed in span order and every step is a pure function of
@@ -20,7 +21,7 @@
 #include "core/fablet/fablet_surface_phase.h"
 #include "core/fablet/kernel.h"
 #include "core/fablet/nearest_attributes.h"
-#include "core/fablet/nearest_cells.h"
+#include "core/fablet/nearest_index.h"
 #include "core/fablet/nearest_surface.h"
 #include "core/voxel/voxel_frame.h"
 
@@ -28,17 +29,20 @@ namespace openfab::fablet {
 
 class FabletVolumeStage final : public engine::VolumeStage {
  public:
-  // `surface` and `attributes` may be null when the fablet reads neither
-  // distance() nor @nearest varyings.
+  // `queriesNearest`: the fablet reads distance() or @nearest varyings
+  // (`attributes` is null when it reads no @nearest varying).
   // `displacement` is the fablet's surface phase when it has @Surface.
-  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance,
+  // `surface` is the base mesh for nearest queries; it is needed only when
+  // the surface is not displaced.
+  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance, bool queriesNearest,
                     std::shared_ptr<const NearestSurface> surface, std::shared_ptr<const NearestAttributes> attributes,
                     std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame);
 
   int maxMaterials() const override { return capacity_; }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override;
-  // Kernel buffers and the nearest-surface BVH; the cell cache adds about
-  // two cell layers over the object's footprint while streaming.
+  // Kernel buffers and the nearest-surface structures as they are now
+  // (their caches grow while streaming, up to about two cell layers over
+  // the object's footprint and a fixed cap of displaced patches).
   std::size_t bytes() const override;
   tessellate::SurfacePhase* surfacePhase() override { return displacement_.get(); }
 
@@ -57,8 +61,8 @@ class FabletVolumeStage final : public engine::VolumeStage {
   bool usesDistance_;
   std::shared_ptr<const NearestSurface> surface_;
   std::shared_ptr<const NearestAttributes> attributes_;
-  std::unique_ptr<NearestCells> cells_;  // when surface_ is set
   std::unique_ptr<FabletSurfacePhase> displacement_;
+  std::unique_ptr<NearestIndex> nearest_;  // when the fablet queries it
   voxel::VoxelFrame frame_;
 };
 

@@ -20,54 +20,35 @@
 // holds every octant's candidates). Halving r halves both the shell and the
 // scan's slack |c - p|.
 //
-// Cells are made when the volume stage first needs them and dropped once
-// the stream has passed their layers (slabs come bottom up), so the cache
-// holds about two layers of cells over the object's footprint, whatever
-// the print's height.
-#include <cstdint>
+// The cells themselves, and their lifetime, are octant_grid.h's.
 #include <span>
-#include <unordered_map>
-#include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "core/fablet/nearest_index.h"
 #include "core/fablet/nearest_surface.h"
+#include "core/fablet/octant_grid.h"
 #include "core/voxel/voxel_frame.h"
 
 namespace openfab::fablet {
 
-class NearestCells {
+class NearestCells final : public NearestIndex {
  public:
-  static constexpr int kCellBits = 3;  // 8 voxels per cell along each axis
-
   NearestCells(const NearestSurface& surface, const voxel::VoxelFrame& frame);
 
-  // Makes the cells of every voxel in `voxels` (build-volume indices)
-  // available, in parallel, and drops cells below the lowest of them.
-  // Not thread-safe; query() may run concurrently once it returns.
-  void prepare(std::span<const glm::ivec3> voxels);
+  // Makes the cells of every voxel in `voxels` available, in parallel, and
+  // drops cells below the lowest of them.
+  void prepare(std::span<const glm::ivec3> voxels) override;
+  void queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const override;
+  std::size_t bytes() const override { return grid_.bytes(); }
 
-  // The nearest surface point to the centre of voxel v (prepared before).
-  NearestPoint query(const glm::ivec3& v) const;
-
-  std::size_t cellCount() const { return cells_.size(); }
+  std::size_t cellCount() const { return grid_.cellCount(); }
 
  private:
-  struct Octant {
-    glm::vec3 centre;
-    std::vector<NearestSurface::Candidate> candidates;
-  };
-  struct Cell {
-    Octant octants[8];
-  };
-  void build(const glm::ivec3& cell, float& bound, Cell& out) const;
-  static std::uint64_t key(const glm::ivec3& cell);
-  glm::vec3 centreMm(const glm::ivec3& voxel) const;
+  void build(const glm::ivec3& cell, float& bound);
 
   const NearestSurface& surface_;
-  voxel::VoxelFrame frame_;
-  float halfDiagonal_;
-  std::unordered_map<std::uint64_t, Cell> cells_;
+  OctantGrid grid_;
 };
 
 }  // namespace openfab::fablet

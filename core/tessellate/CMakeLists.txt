@@ -5,6 +5,7 @@ add_library(openfab_tessellate STATIC
   surface_frames.cpp
   patches.cpp
   micro_triangulation.cpp
-  micro_patch.cpp)
+  micro_patch.cpp
+  displaced_patches.cpp)
 openfab_target_defaults(openfab_tessellate)
-target_link_libraries(openfab_tessellate PUBLIC openfab_geometry glm::glm)
+target_link_libraries(openfab_tessellate PUBLIC openfab_geometry glm::glm PRIVATE TBB::tbb)

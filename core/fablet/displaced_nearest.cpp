@@ -1,0 +1,193 @@
+#include "core/fablet/displaced_nearest.h"
+
+#include <algorithm>
+#include <tuple>
+
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+#include "core/tessellate/displaced_patches.h"
+
+namespace openfab::fablet {
+namespace {
+
+// Patches displaced per call of the surface phase: enough to fill its
+// dispatches, few enough that the batch's micro geometry stays small.
+constexpr std::size_t kPatchesPerBatch = 256;
+
+// How far (in voxels) a distance may be above the exact one: a quarter of
+// a voxel, half of what the volume phase may be off by (a voxel centre
+// is within half a voxel of any point of its voxel), prunes the
+// near-equidistant caps (displaced_nearest.h).
+constexpr float kTolerance = 0.25f;
+
+// Bounds computed in float are compared with slack, so rounding never
+// skips a patch that holds the nearest point (or an equally near one).
+float withSlack(float d) { return d * (1.0f + 1e-5f) + 1e-5f; }
+
+// A micro vertex's weights in the patch's own base triangle t. Points on
+// base edges and vertices are named by their owner triangle (so that they
+// displace identically on both sides); t shares that edge or vertex, so
+// each weight moves to t's corner at the same point.
+glm::vec3 weightsIn(const tessellate::SurfaceFrames& frames, const tessellate::SurfacePoint& p, std::uint32_t t) {
+  if (p.triangle == t) return glm::vec3(p.weights);
+  glm::dvec3 w(0.0);
+  for (int k = 0; k < 3; ++k)
+    if (p.weights[k] != 0.0) w[frames.cornerOf(t, frames.point(p.triangle, k))] += p.weights[k];
+  return glm::vec3(w);
+}
+
+}  // namespace
+
+DisplacedNearest::DisplacedNearest(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
+                                   std::size_t cacheBytes)
+    : phase_(phase), grid_(frame), cacheBytes_(cacheBytes), bound_(static_cast<float>(phase.bound())),
+      tolerance_(kTolerance * static_cast<float>(std::min({frame.voxelSizeMm.x, frame.voxelSizeMm.y, frame.voxelSizeMm.z}))) {
+  const tessellate::SurfaceFrames& frames = phase.frames();
+  for (std::uint32_t t = 0; t < frames.triangleCount(); ++t)
+    tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase), patches_);
+  std::vector<glm::vec3> corners;
+  std::vector<std::array<std::uint32_t, 3>> flat;
+  corners.reserve(3 * patches_.size());
+  for (const tessellate::Patch& p : patches_) {
+    const auto i = static_cast<std::uint32_t>(corners.size());
+    for (const auto& c : p.corners) corners.push_back(glm::vec3(tessellate::cornerPosition(frames, p.triangle, c)));
+    flat.push_back({i, i + 1, i + 2});
+  }
+  flat_ = std::make_unique<NearestSurface>(std::move(corners), std::move(flat));
+  resident_.resize(patches_.size());
+  lastUsed_.assign(patches_.size(), 0);
+}
+
+void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
+  ++generation_;
+  const std::vector<glm::ivec3> made = grid_.admit(voxels);
+
+  // 1. Each new cell's flat candidates. The nearest displaced point P of a
+  //    voxel p within R (the cell radius) of the centre c is within
+  //    d(p) + R <= d(c) + 2R of c, and its flat patch within b more; and
+  //    d(c) <= d_flat(c) + b. So every flat patch within d_flat(c) + 2R + 2b.
+  std::vector<std::vector<NearestSurface::Candidate>> flat(made.size());
+  grid_.forRows(made, [&](std::size_t k, float& bound) {
+    const glm::vec3 c = grid_.cellCentre(made[k]);
+    const float d = flat_->query(c, withSlack(bound)).distance;
+    bound = d;
+    flat[k] = flat_->collect(c, withSlack(d + 2 * grid_.cellRadius() + 2 * bound_));
+  });
+
+  // 2. Displace what the chunk reaches: those lists, and the narrowed
+  //    lists of the cells made before.
+  std::vector<std::uint32_t> missing;
+  auto need = [&](std::uint32_t id) {
+    if (lastUsed_[id] == generation_) return;
+    lastUsed_[id] = generation_;
+    if (!resident_[id]) missing.push_back(id);
+  };
+  for (const auto& list : flat)
+    for (const NearestSurface::Candidate& c : list) need(c.triangle);
+  for (const glm::ivec3& v : voxels)
+    for (const OctantGrid::Octant& o : grid_.cell(v >> OctantGrid::kCellBits).octants)
+      for (const NearestSurface::Candidate& c : o.candidates) need(c.triangle);
+  std::sort(missing.begin(), missing.end());
+  for (std::size_t i = 0; i < missing.size(); i += kPatchesPerBatch)
+    displace(std::span(missing).subspan(i, std::min(kPatchesPerBatch, missing.size() - i)));
+
+  // 3. Narrow each new cell by the displaced geometry, then its octants.
+  tbb::parallel_for(std::size_t(0), made.size(), [&](std::size_t k) {
+    std::vector<NearestSurface::Candidate> list = std::move(flat[k]);
+    narrow(grid_.cellCentre(made[k]), grid_.cellRadius(), list);
+    for (OctantGrid::Octant& o : grid_.cell(made[k]).octants) {
+      o.candidates = list;
+      narrow(o.centre, grid_.octantRadius(), o.candidates);
+    }
+  });
+  evict();
+}
+
+void DisplacedNearest::narrow(const glm::vec3& centre, float radius, std::vector<NearestSurface::Candidate>& list) const {
+  // The displaced patches' own bounds from the centre, nearest first.
+  for (NearestSurface::Candidate& c : list) c = {resident_[c.triangle]->lowerBound(centre), c.triangle, {}};
+  std::sort(list.begin(), list.end());
+  // The centre's distance d, then every patch that can be nearest to a
+  // point within r of the centre: its bound from the centre is at most
+  // d + 2r.
+  MicroHit best;
+  search(centre, centre, list, best);
+  const float limit = withSlack(best.distance + 2.0f * radius);
+  list.erase(std::find_if(list.begin(), list.end(), [&](const auto& c) { return c.distance > limit; }), list.end());
+  list.shrink_to_fit();
+}
+
+void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
+  std::vector<tessellate::Patch> batch;
+  for (std::uint32_t id : ids) batch.push_back(patches_[id]);
+  tessellate::DisplacedPatches displaced;
+  tessellate::displacePatches(phase_, batch, displaced);
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  tbb::parallel_for(std::size_t(0), ids.size(), [&](std::size_t k) {
+    const tessellate::MicroPatch& micro = displaced.micro[k];
+    const tessellate::Patch& patch = batch[k];
+    const std::size_t n = micro.points.size();
+    std::vector<glm::vec3> base(n), positions(n), weights(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      base[i] = glm::vec3(frames.position(micro.points[i]));
+      positions[i] = glm::vec3(displaced.position(k, static_cast<std::uint32_t>(i)));
+      weights[i] = weightsIn(frames, micro.points[i], patch.triangle);
+    }
+    std::array<glm::vec3, 3> flat;
+    for (int c = 0; c < 3; ++c) flat[c] = glm::vec3(tessellate::cornerPosition(frames, patch.triangle, patch.corners[c]));
+    resident_[ids[k]] =
+        std::make_unique<PatchGeometry>(patch.triangle, flat, base, positions, std::move(weights), micro.triangles);
+  });
+  for (std::uint32_t id : ids) residentBytes_ += resident_[id]->bytes();
+  displaced_ += ids.size();
+}
+
+void DisplacedNearest::evict() {
+  if (residentBytes_ <= cacheBytes_) return;
+  // Least recently used first; what this chunk needs stays even past the
+  // cap (its queries read it).
+  std::vector<std::uint32_t> idle;
+  for (std::uint32_t id = 0; id < resident_.size(); ++id)
+    if (resident_[id] && lastUsed_[id] < generation_) idle.push_back(id);
+  std::sort(idle.begin(), idle.end(), [&](auto a, auto b) { return std::tie(lastUsed_[a], a) < std::tie(lastUsed_[b], b); });
+  for (std::uint32_t id : idle) {
+    if (residentBytes_ <= cacheBytes_) break;
+    residentBytes_ -= resident_[id]->bytes();
+    resident_[id].reset();
+  }
+}
+
+void DisplacedNearest::search(const glm::vec3& p, const glm::vec3& centre,
+                              std::span<const NearestSurface::Candidate> list, MicroHit& best) const {
+  const float shift = glm::length(p - centre);
+  for (const NearestSurface::Candidate& c : list) {
+    // Sorted by their bound from the centre, which is 1-Lipschitz: no
+    // later patch can come nearer.
+    if (c.distance - shift > withSlack(best.distance) - tolerance_) break;
+    resident_[c.triangle]->search(p, c.triangle, tolerance_, best);
+  }
+}
+
+void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const {
+  constexpr int kChain = 1 << OctantGrid::kCellBits;
+  MicroHit previous;
+  // Replays the chain from the cell boundary before the run's start.
+  for (int x = first.x - (first.x & (kChain - 1)); x < first.x + int(out.size()); ++x) {
+    const glm::ivec3 v(x, first.y, first.z);
+    const glm::vec3 p = grid_.voxelCentre(v);
+    MicroHit best;
+    if ((x & (kChain - 1)) != 0 && previous.patch != ~0u)
+      resident_[previous.patch]->test(p, previous.patch, previous.micro, best);
+    const OctantGrid::Octant& o = grid_.octant(v);
+    search(p, o.centre, o.candidates, best);
+    previous = best;
+    if (x >= first.x) out[x - first.x] = best.patch == ~0u ? NearestPoint{} : resident_[best.patch]->resolve(best);
+  }
+}
+
+std::size_t DisplacedNearest::bytes() const {
+  return residentBytes_ + grid_.bytes() + flat_->bytes() + patches_.size() * (sizeof(tessellate::Patch) + 16);
+}
+
+}  // namespace openfab::fablet

@@ -1,0 +1,97 @@
+#pragma once
+// Nearest-surface queries on a displaced surface (thesis §6.1, "Nearest
+// query acceleration", and §4.5): the distance and attributes the volume
+// phase reads come from the micro geometry that is voxelized, not from the
+// base mesh.
+//
+// Two levels, as in the thesis:
+//
+//  1. The base surface cut into patches (the tessellator's units), each a
+//     flat triangle. Its displaced micro triangles lie within the
+//     displacement bound b of it, so for a point p
+//         |p - flat(P)| - b  <=  |p - displaced(P)|  <=  |p - flat(P)| + b.
+//     A BVH of the flat patches gives each new cell (octant_grid.h) the
+//     patches that can hold the nearest point of one of its voxels. This
+//     level needs no displacement.
+//  2. The patches a chunk of voxels can reach are tessellated and displaced
+//     on demand (displaced_patches.h, the same code as the voxelizer, so the
+//     same bits) into PatchGeometry: micro triangles in a small BVH. They
+//     stay in a cache of fixed size, least recently used first out, since
+//     neighbouring slabs reach mostly the same patches.
+//
+// Once a new cell's patches are displaced, its list, then each octant's,
+// is narrowed to the patches that can hold the nearest point of one of
+// their voxels, judged by their displaced geometry (PatchGeometry::lowerBound: the box
+// or the prism a patch's relief lies in). A voxel's query scans that list
+// nearest first and stops when the bound exceeds the best distance found;
+// the patch's BVH skips the rest. Along a run of voxels the previous
+// voxel's nearest micro triangle starts the search with a tight bound;
+// the chain restarts at every cell boundary (x a multiple of 8), so what a
+// voxel gets does not depend on where its run began.
+//
+// Distances are exact to a tenth of a voxel (kTolerance): never below the
+// true distance, at most that much above it. Deep inside a rounded part a
+// whole cap of micro geometry lies within a hair of the nearest distance,
+// and only a tolerance lets the search skip it. A query is a function of
+// its voxel alone (its octant's list, the patches, fixed search orders),
+// so neither the thread count, nor the chunking, nor the cache changes a
+// bit of the output.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/fablet/nearest_index.h"
+#include "core/fablet/nearest_surface.h"
+#include "core/fablet/octant_grid.h"
+#include "core/fablet/patch_geometry.h"
+#include "core/tessellate/patches.h"
+#include "core/tessellate/surface_phase.h"
+#include "core/voxel/voxel_frame.h"
+
+namespace openfab::fablet {
+
+class DisplacedNearest final : public NearestIndex {
+ public:
+  // `phase` displaces the surface (its bound must be positive); it is
+  // called from prepare() only, on the caller's thread.
+  DisplacedNearest(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
+                   std::size_t cacheBytes = std::size_t(128) << 20);
+
+  void prepare(std::span<const glm::ivec3> voxels) override;
+  void queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const override;
+  std::size_t bytes() const override;
+
+  // Patches displaced so far, counting those displaced again after the
+  // cache evicted them (for benchmarks and tests of the cache).
+  std::uint64_t patchesDisplaced() const { return displaced_; }
+  std::size_t patchCount() const { return patches_.size(); }
+
+ private:
+  void displace(std::span<const std::uint32_t> patches);
+  // Keeps of `list` (resident patches) those that can hold the nearest
+  // point to a point within `radius` of `centre`, judged by their
+  // displaced geometry, sorted by PatchGeometry::lowerBound from the centre.
+  void narrow(const glm::vec3& centre, float radius, std::vector<NearestSurface::Candidate>& list) const;
+  // The nearest micro triangle to p (within the tolerance) among the
+  // patches of `list` (sorted by their bound from `centre`), improving
+  // `best`.
+  void search(const glm::vec3& p, const glm::vec3& centre, std::span<const NearestSurface::Candidate> list,
+              MicroHit& best) const;
+  void evict();
+
+  tessellate::SurfacePhase& phase_;
+  OctantGrid grid_;
+  std::size_t cacheBytes_;
+  float bound_;
+  float tolerance_;  // mm
+  std::vector<tessellate::Patch> patches_;
+  std::unique_ptr<NearestSurface> flat_;  // one flat triangle per patch
+  std::vector<std::unique_ptr<PatchGeometry>> resident_;  // per patch, null when not cached
+  std::vector<std::uint64_t> lastUsed_;                   // prepare() generation per patch
+  std::uint64_t generation_ = 0;
+  std::size_t residentBytes_ = 0;
+  std::uint64_t displaced_ = 0;
+};
+
+}  // namespace openfab::fablet

@@ -1,0 +1,34 @@
+#pragma once
+// What the volume stage asks of a nearest-surface structure, whether the
+// surface is an object's base mesh (nearest_cells.h) or its displaced
+// micro geometry (displaced_nearest.h): make a chunk's voxels queryable,
+// then query them in parallel.
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "core/fablet/nearest_surface.h"
+
+namespace openfab::fablet {
+
+class NearestIndex {
+ public:
+  virtual ~NearestIndex() = default;
+  // Makes every voxel in `voxels` (build-volume indices, bottom-up over
+  // the render) queryable. Not thread-safe.
+  virtual void prepare(std::span<const glm::ivec3> voxels) = 0;
+  // The nearest surface points to the centres of the run of voxels from
+  // `first` along +x, one per element of `out` (prepared before). Each is
+  // a function of its voxel alone, however runs and chunks are cut.
+  // Thread-safe between prepare() calls.
+  virtual void queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const = 0;
+  NearestPoint query(const glm::ivec3& v) const {
+    NearestPoint p;
+    queryRun(v, {&p, 1});
+    return p;
+  }
+  // Memory held now (cells, cached geometry).
+  virtual std::size_t bytes() const = 0;
+};
+
+}  // namespace openfab::fablet

@@ -1,0 +1,82 @@
+#include "core/fablet/octant_grid.h"
+
+#include <algorithm>
+#include <limits>
+#include <tuple>
+
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+namespace openfab::fablet {
+
+OctantGrid::OctantGrid(const voxel::VoxelFrame& frame) : frame_(frame) {
+  const glm::vec3 size = glm::vec3(frame.voxelSizeMm) * float(1 << kCellBits);
+  halfDiagonal_ = 0.5f * glm::length(size);
+}
+
+std::uint64_t OctantGrid::key(const glm::ivec3& cell) {
+  // 21 bits per axis, offset so that negative cells keep distinct keys.
+  auto part = [](int v) { return std::uint64_t(std::uint32_t(v + (1 << 20)) & 0x1fffff); };
+  return part(cell.x) | part(cell.y) << 21 | part(cell.z) << 42;
+}
+
+glm::vec3 OctantGrid::voxelCentre(const glm::ivec3& v) const {
+  return glm::vec3(frame_.centreMm(v.x, 0), frame_.centreMm(v.y, 1), frame_.centreMm(v.z, 2));
+}
+
+glm::vec3 OctantGrid::cellCentre(const glm::ivec3& c) const {
+  return voxelCentre((c << kCellBits) + glm::ivec3(1 << (kCellBits - 1))) - 0.5f * glm::vec3(frame_.voxelSizeMm);
+}
+
+std::vector<glm::ivec3> OctantGrid::admit(std::span<const glm::ivec3> voxels) {
+  std::vector<glm::ivec3> made;
+  if (voxels.empty()) return made;
+  int lowest = voxels.front().z >> kCellBits;
+  const glm::vec3 half = 0.5f * glm::vec3(frame_.voxelSizeMm);
+  for (const glm::ivec3& v : voxels) {
+    const glm::ivec3 c = v >> kCellBits;
+    lowest = std::min(lowest, c.z);
+    if (cells_.contains(key(c))) continue;
+    Cell& cell = cells_[key(c)];
+    for (int o = 0; o < 8; ++o) {
+      const glm::ivec3 corner = (c << kCellBits) + glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1) * (1 << (kCellBits - 1));
+      cell.octants[o].centre = voxelCentre(corner + glm::ivec3(1 << (kCellBits - 2))) - half;
+    }
+    made.push_back(c);
+  }
+  std::erase_if(cells_, [&](const auto& entry) { return int(entry.first >> 42) - (1 << 20) < lowest; });
+  std::sort(made.begin(), made.end(), [](const glm::ivec3& a, const glm::ivec3& b) {
+    return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
+  });
+  return made;
+}
+
+void OctantGrid::forRows(const std::vector<glm::ivec3>& cells,
+                         const std::function<void(std::size_t, float&)>& build) const {
+  std::vector<std::size_t> rowStarts;
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (i == 0 || cells[i].y != cells[i - 1].y || cells[i].z != cells[i - 1].z) rowStarts.push_back(i);
+  rowStarts.push_back(cells.size());
+  const float cellStep = float(frame_.voxelSizeMm.x) * float(1 << kCellBits);
+  tbb::parallel_for(std::size_t(0), rowStarts.size() - 1, [&](std::size_t r) {
+    float bound = std::numeric_limits<float>::infinity();
+    for (std::size_t i = rowStarts[r]; i < rowStarts[r + 1]; ++i) {
+      if (i > rowStarts[r]) bound += cellStep * float(cells[i].x - cells[i - 1].x);
+      build(i, bound);
+    }
+  });
+}
+
+const OctantGrid::Octant& OctantGrid::octant(const glm::ivec3& v) const {
+  constexpr int b = kCellBits - 1;
+  return cell(v >> kCellBits).octants[((v.x >> b) & 1) | ((v.y >> b) & 1) << 1 | ((v.z >> b) & 1) << 2];
+}
+
+std::size_t OctantGrid::bytes() const {
+  std::size_t n = cells_.size() * (sizeof(Cell) + 64);  // 64: the map's node
+  for (const auto& [key, cell] : cells_)
+    for (const Octant& o : cell.octants) n += o.candidates.capacity() * sizeof(NearestSurface::Candidate);
+  return n;
+}
+
+}  // namespace openfab::fablet

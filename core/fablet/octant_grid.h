@@ -1,0 +1,75 @@
+#pragma once
+// The cells nearest-surface structures keep while the stream passes
+// (nearest_cells.h for base meshes, displaced_nearest.h for displaced
+// surfaces): the print cut into cells of 8 x 8 x 8 voxels, each split into
+// eight octants of 4 x 4 x 4 voxels that keep the primitives that can be
+// nearest to one of their voxels, nearest first.
+//
+// Cells are made when the volume stage first needs them and dropped once
+// the stream has passed their layers (slabs come bottom up), so the grid
+// holds about two layers of cells over the object's footprint, whatever
+// the print's height.
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/fablet/nearest_surface.h"
+#include "core/voxel/voxel_frame.h"
+
+namespace openfab::fablet {
+
+class OctantGrid {
+ public:
+  static constexpr int kCellBits = 3;  // 8 voxels per cell along each axis
+
+  struct Octant {
+    glm::vec3 centre;
+    std::vector<NearestSurface::Candidate> candidates;
+  };
+  struct Cell {
+    Octant octants[8];
+  };
+
+  explicit OctantGrid(const voxel::VoxelFrame& frame);
+
+  // Adds the missing cells of `voxels` (build-volume indices) and drops
+  // the cells below the lowest of them. Returns the new cells in rows
+  // along x (sorted by z, y, x), their octant centres set.
+  std::vector<glm::ivec3> admit(std::span<const glm::ivec3> voxels);
+
+  // Calls build(i, bound) for every cell cells[i] (as admit() gives
+  // them), rows in parallel. Along a row `bound` carries the previous
+  // cell's centre distance (which build sets) plus the step between them:
+  // distance is 1-Lipschitz, so it bounds the next centre's distance and
+  // only a row's first query is unbounded (infinity).
+  void forRows(const std::vector<glm::ivec3>& cells,
+               const std::function<void(std::size_t, float&)>& build) const;
+
+  Cell& cell(const glm::ivec3& c) { return cells_.at(key(c)); }
+  const Cell& cell(const glm::ivec3& c) const { return cells_.at(key(c)); }
+  // The octant holding voxel v.
+  const Octant& octant(const glm::ivec3& v) const;
+
+  // Centres in printer mm: of a voxel, and of a cell (the corner its
+  // middle voxels share).
+  glm::vec3 voxelCentre(const glm::ivec3& v) const;
+  glm::vec3 cellCentre(const glm::ivec3& c) const;
+  float cellRadius() const { return halfDiagonal_; }         // centre to corner
+  float octantRadius() const { return 0.5f * halfDiagonal_; }
+
+  std::size_t cellCount() const { return cells_.size(); }
+  std::size_t bytes() const;
+
+ private:
+  static std::uint64_t key(const glm::ivec3& cell);
+
+  voxel::VoxelFrame frame_;
+  float halfDiagonal_;
+  std::unordered_map<std::uint64_t, Cell> cells_;
+};
+
+}  // namespace openfab::fablet

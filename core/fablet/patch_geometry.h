@@ -1,0 +1,105 @@
+#pragma once
+// One patch of a displaced surface as nearest-point queries search it: its
+// displaced micro triangles in a small bounding volume hierarchy, and each
+// micro vertex's barycentric weights in the patch's base triangle, so a hit
+// can be named as a point of the base surface (whose attributes the volume
+// phase's @nearest varyings read).
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/fablet/nearest_surface.h"
+
+namespace openfab::fablet {
+
+// The best micro triangle found so far for one query point. Equal
+// distances go to the lower (patch, micro) pair.
+struct MicroHit {
+  float distance = std::numeric_limits<float>::infinity();
+  std::uint32_t patch = ~0u;
+  std::uint32_t micro = 0;
+  glm::vec3 point{0.0f};
+  glm::vec3 weights{1.0f, 0.0f, 0.0f};  // of the micro triangle's corners
+
+  bool improvedBy(float d, std::uint32_t p, std::uint32_t m) const {
+    return d < distance || (d == distance && (p < patch || (p == patch && m < micro)));
+  }
+};
+
+class PatchGeometry {
+ public:
+  // `flat`: the patch's corners on the base surface; `base` and
+  // `positions`: each micro vertex before and after displacement (mm);
+  // `weights`: each vertex in the base triangle `triangle`; `triangles`:
+  // index triples.
+  PatchGeometry(std::uint32_t triangle, const std::array<glm::vec3, 3>& flat, const std::vector<glm::vec3>& base,
+                const std::vector<glm::vec3>& positions, std::vector<glm::vec3> weights,
+                std::vector<std::array<std::uint32_t, 3>> triangles);
+
+  std::uint32_t baseTriangle() const { return triangle_; }
+
+  // A lower bound of the distance from p to the patch's micro triangles,
+  // 1-Lipschitz in p: the distance to its box or, where larger, to its
+  // prism (see Prism).
+  float lowerBound(const glm::vec3& p) const;
+
+  // Improves `best` with this patch's (number `patch`) micro triangles
+  // nearer to p than best.distance, skipping what cannot improve it by
+  // more than `tolerance` (mm): afterwards best.distance is within the
+  // tolerance of the nearest of them (and of the best before).
+  void search(const glm::vec3& p, std::uint32_t patch, float tolerance, MicroHit& best) const;
+
+  // Tests one micro triangle, unless its plane is farther than `limit`.
+  void test(const glm::vec3& p, std::uint32_t patch, std::uint32_t micro, MicroHit& best,
+            float limit = std::numeric_limits<float>::infinity()) const;
+
+  // The hit as a point of the base surface: its base triangle and weights.
+  NearestPoint resolve(const MicroHit& hit) const;
+
+  std::size_t bytes() const;
+
+ private:
+  struct Node {
+    glm::vec3 lo;
+    std::uint32_t first;  // leaf: first triangle; inner: first child (the second follows)
+    glm::vec3 hi;
+    std::uint32_t count;  // triangles in a leaf, 0 for an inner node
+  };
+  struct Corners {
+    glm::vec3 a, b, c;
+  };
+  // A micro triangle as a query reads it: its plane (unit normal, offset;
+  // zero when degenerate), which rejects most triangles of a leaf with one
+  // dot product, and its corners.
+  struct MicroTriangle {
+    glm::vec4 plane;
+    Corners corners;
+  };
+  // The flat patch grown in its plane by the longest tangential
+  // displacement, between the lowest and the highest displaced height
+  // above the plane. Every micro vertex lies in it, and it is convex, so it
+  // holds every micro triangle. Unlike the box it follows the patch's
+  // tilt: from a point above or below a patch it bounds the distance to
+  // within the relief's height, which is what lets a query deep inside a
+  // rounded part skip most of the surface.
+  struct Prism {
+    Corners flat;
+    glm::vec3 normal{0.0f};  // zero when the patch is degenerate
+    float offset = 0, lo = 0, hi = 0, grow = 0;
+  };
+  float prismDistance(const glm::vec3& p) const;
+  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count, std::vector<glm::vec3>& centroids);
+  static float boxDistanceSquared(const glm::vec3& p, const glm::vec3& lo, const glm::vec3& hi);
+
+  std::uint32_t triangle_;
+  std::vector<glm::vec3> weights_;                        // per micro vertex
+  std::vector<std::array<std::uint32_t, 3>> triangles_;   // in leaf order
+  std::vector<MicroTriangle> micro_;                      // of triangles_, positions copied
+  std::vector<Node> nodes_;
+  Prism prism_;
+};
+
+}  // namespace openfab::fablet

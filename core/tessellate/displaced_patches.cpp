@@ -1,0 +1,41 @@
+#include "core/tessellate/displaced_patches.h"
+
+#include <atomic>
+
+#include <glm/geometric.hpp>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+namespace openfab::tessellate {
+
+void displacePatches(SurfacePhase& phase, std::span<const Patch> patches, DisplacedPatches& out) {
+  const SurfaceFrames& frames = phase.frames();
+  out.micro.resize(patches.size());
+  tbb::enumerable_thread_specific<MicroTriangulation> scratch;
+  tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
+    tessellatePatch(frames, patches[k], phase.microEdge(), scratch.local(), out.micro[k]);
+  });
+  out.firstPoint.assign(patches.size() + 1, 0);
+  for (std::size_t k = 0; k < patches.size(); ++k)
+    out.firstPoint[k + 1] = out.firstPoint[k] + out.micro[k].points.size();
+  std::vector<SurfacePoint> points(out.firstPoint.back());
+  for (std::size_t k = 0; k < patches.size(); ++k)
+    std::copy(out.micro[k].points.begin(), out.micro[k].points.end(), points.begin() + out.firstPoint[k]);
+
+  out.positions.resize(points.size());
+  phase.displace(points, out.positions);
+  const double bound = phase.bound();
+  std::atomic<std::int64_t> clamped{0};
+  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
+    glm::dvec3 d = out.positions[i];
+    const double length = glm::length(d);
+    if (length > bound) {
+      d *= bound / length;
+      clamped.fetch_add(1, std::memory_order_relaxed);
+    }
+    out.positions[i] = frames.position(points[i]) + d;
+  });
+  out.clamped = clamped.load();
+}
+
+}  // namespace openfab::tessellate

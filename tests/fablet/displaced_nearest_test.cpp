@@ -1,0 +1,202 @@
+// Nearest-surface queries on displaced surfaces (thesis §4.5, §6.1):
+// distance() and @nearest read the micro geometry that is voxelized. The
+// two-level search (flat patches, then displaced patches from a cache) is
+// checked against brute force over every micro triangle, with and without
+// a cache small enough to evict, and through whole renders.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
+
+#include "core/engine/render.h"
+#include "core/fablet/displaced_nearest.h"
+#include "core/fablet/fablet_runtime.h"
+#include "core/geometry/mesh_reader.h"
+#include "core/tessellate/displaced_patches.h"
+#include "core/world/transform.h"
+#include "tests/fablet/fablet_test_support.h"
+#include "tests/support/test_worlds.h"
+
+namespace openfab::fablet {
+namespace {
+
+using test::runtime;
+
+const std::string kSamples = OPENFAB_SAMPLES;
+constexpr double kPi = 3.14159265358979323846;
+
+world::Object fabletObject(world::FabWorld& w, const std::string& mesh, glm::dvec3 size, glm::dvec3 at,
+                           const std::filesystem::path& fablet, nlohmann::json uniforms) {
+  world::Object o;
+  o.name = mesh;
+  o.shape = w.addShape(mesh, geometry::readMeshFile(kSamples + "/meshes/" + mesh));
+  const glm::dvec3 box = w.shapes[o.shape].mesh->bounds().size();
+  o.transform = world::composeTransform(glm::dvec3(size.y / box.y), glm::dvec3(0), at);
+  o.fablet = world::FabletBinding{fablet, std::move(uniforms), std::nullopt};
+  return o;
+}
+
+// Every displaced micro triangle of the surface, for brute force.
+std::vector<std::array<glm::vec3, 3>> allMicroTriangles(tessellate::SurfacePhase& phase) {
+  std::vector<tessellate::Patch> patches;
+  for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t)
+    tessellate::splitTriangle(phase.frames(), t, tessellate::patchEdge(phase), patches);
+  tessellate::DisplacedPatches d;
+  tessellate::displacePatches(phase, patches, d);
+  std::vector<std::array<glm::vec3, 3>> out;
+  for (std::size_t k = 0; k < patches.size(); ++k)
+    for (const auto& t : d.micro[k].triangles)
+      out.push_back({glm::vec3(d.position(k, t[0])), glm::vec3(d.position(k, t[1])), glm::vec3(d.position(k, t[2]))});
+  return out;
+}
+
+float bruteForce(const std::vector<std::array<glm::vec3, 3>>& tris, const glm::vec3& p) {
+  float best = std::numeric_limits<float>::infinity();
+  for (const auto& t : tris) best = std::min(best, NearestSurface::closestOnTriangle(p, t[0], t[1], t[2]).distance);
+  return best;
+}
+
+struct Bumpy {
+  world::FabWorld world;
+  std::unique_ptr<engine::VolumeStage> stage;
+};
+
+// The bunny with Bumps (0.8 mm along the normal, 3 mm apart) at 0.4 mm
+// voxels: tens of thousands of micro triangles, few enough for brute force.
+Bumpy bumpyBunny() {
+  Bumpy b{testing::emptyWorld(63.5, 0.4, {50, 50, 50}), nullptr};
+  b.world.addObject(fabletObject(b.world, "bunny-closed-6k.obj", {0, 30, 0}, {25, 25, 18}, kSamples + "/fablets/Bumps.ofl",
+                                 {{"body", "a"}, {"height", 0.8}, {"period", 3.0}}));
+  b.stage = runtime()->makeStage(b.world, b.world.objects[0], {});
+  return b;
+}
+
+TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
+  Bumpy b = bumpyBunny();
+  tessellate::SurfacePhase& phase = *b.stage->surfacePhase();
+  const auto tris = allMicroTriangles(phase);
+  ASSERT_GT(tris.size(), 20000u);
+  const voxel::VoxelFrame frame = engine::frameOf(b.world.printer);
+  // Chunks as the stream prepares them: whole runs along x through the
+  // bunny at three heights (deep voxels, with long candidate lists); then
+  // voxels near the surface low down, high up, and low again (short lists,
+  // so a small cache evicts what the next chunk needs); then voxels well
+  // outside.
+  std::vector<std::vector<glm::ivec3>> chunks(7);
+  for (int c = 0; c < 3; ++c)
+    for (int x = 20; x < 105; ++x) chunks[c].push_back({x, 62, 25 + 20 * c});
+  std::mt19937 rng(5);
+  auto random = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  for (int c = 3; c < 6; ++c)
+    while (chunks[c].size() < 100) {
+      // The voxel of a random micro triangle's centroid.
+      const auto& t = tris[random(0, int(tris.size()) - 1)];
+      const glm::ivec3 v(glm::floor((t[0] + t[1] + t[2]) / 3.0f / 0.4f));
+      if (c == 4 ? v.z >= 60 : v.z < 30) chunks[c].push_back(v);
+    }
+  for (int i = 0; i < 200; ++i) chunks[6].push_back({random(0, 125), random(0, 125), random(80, 120)});
+  std::vector<std::vector<float>> expected(chunks.size());
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    expected[c].resize(chunks[c].size());
+    tbb::parallel_for(std::size_t(0), chunks[c].size(), [&](std::size_t i) {
+      const glm::ivec3& v = chunks[c][i];
+      expected[c][i] = bruteForce(tris, glm::vec3(frame.centreMm(v.x, 0), frame.centreMm(v.y, 1), frame.centreMm(v.z, 2)));
+    });
+  }
+  const float tolerance = 0.25f * 0.4f;  // a quarter of the voxel
+  std::vector<float> first;
+  std::uint64_t displaced = 0;
+  for (std::size_t cacheBytes : {std::size_t(128) << 20, std::size_t(0)}) {
+    SCOPED_TRACE(cacheBytes);
+    DisplacedNearest nearest(phase, frame, cacheBytes);
+    std::vector<float> got;
+    int far = 0;
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+      nearest.prepare(chunks[c]);
+      for (std::size_t i = 0; i < chunks[c].size(); ++i) {
+        const glm::ivec3& v = chunks[c][i];
+        const glm::vec3 p(frame.centreMm(v.x, 0), frame.centreMm(v.y, 1), frame.centreMm(v.z, 2));
+        const float e = expected[c][i];
+        const NearestPoint hit = nearest.query(v);
+        ASSERT_GE(hit.distance, e - 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
+        ASSERT_LE(hit.distance, e + tolerance + 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
+        ASSERT_NEAR(glm::length(hit.point - p), hit.distance, 1e-3f * (1 + e));
+        far += e > 5;
+        got.push_back(hit.distance);
+      }
+    }
+    EXPECT_GT(far, 30);  // the check covers points far from the surface
+    if (cacheBytes == 0) {
+      EXPECT_GT(nearest.patchesDisplaced(), displaced);  // evicted and displaced again
+      EXPECT_EQ(got, first);                             // which changes nothing
+    }
+    first = got;
+    displaced = nearest.patchesDisplaced();
+  }
+}
+
+TEST(DisplacedNearest, NamesTheBasePointUnderTheHit) {
+  // A sphere offset 2 mm along its normals: the nearest displaced point of
+  // any voxel lies along the base point's normal, 2 mm out, so the base
+  // triangle and weights a hit resolves to must be that base point.
+  world::FabWorld w = testing::emptyWorld(63.5, 0.4, {40, 40, 40});
+  w.addObject(fabletObject(w, "icosphere.obj", {0, 16, 0}, {20, 20, 20}, kSamples + "/fablets/Offset.ofl",
+                           {{"body", "a"}, {"amount", 2.0}}));
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  tessellate::SurfacePhase& phase = *stage->surfacePhase();
+  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
+  DisplacedNearest nearest(phase, frame);
+  std::vector<glm::ivec3> voxels;
+  for (int z = 20; z < 80; z += 7)
+    for (int x = 10; x < 90; ++x) voxels.push_back({x, 47, z});
+  nearest.prepare(voxels);
+  double worst = 0;
+  for (const glm::ivec3& v : voxels) {
+    const NearestPoint hit = nearest.query(v);
+    const tessellate::SurfacePoint base{hit.triangle, glm::dvec3(hit.weights)};
+    const glm::dvec3 expected = phase.frames().position(base) + 2.0 * glm::dvec3(phase.frames().normal(base));
+    worst = std::max(worst, glm::length(expected - glm::dvec3(hit.point)));
+  }
+  // Micro triangles are chords of the offset surface: a few microns off.
+  EXPECT_LT(worst, 0.02);
+}
+
+TEST(DisplacedNearest, DistanceLayersFollowTheDisplacedSurface) {
+  // A 1 mm shell by distance() on a sphere of radius 10 grown 2 mm by its
+  // fablet: the shell is the analytic one between radii 11 and 12. Measured
+  // from the base sphere it would be the band between 9 and 11.
+  const auto path = test::writeFablet("OffsetShell.ofl",
+                                      "fablet OffsetShell { @uniform { Material shell; Material core; float amount; }\n"
+                                      "@Surface(@varying { SurfaceAttributes attr }) { return attr.n * amount; }\n"
+                                      "@Volume(@varying { VolumeAttributes attr }) { MaterialComposition mc;\n"
+                                      "  mc.Set(distance(attr.voxelCenter) > -1.0 ? shell : core, 1); return mc; } }\n");
+  world::FabWorld w = testing::emptyWorld(150, 25.4 / 150, {40, 40, 40});
+  w.addObject(fabletObject(w, "icosphere.obj", {0, 20, 0}, {20, 20, 20}, path,
+                           {{"shell", "a"}, {"core", "b"}, {"amount", 2.0}}));
+  const test::Rendered r = test::renderThreshold(w);
+  const double voxel = testing::voxelVolumeMm3(w.printer);
+  const double shell = r.sink->count(w.printer.slotOf(1)) * voxel, core = r.sink->count(w.printer.slotOf(2)) * voxel;
+  const double analyticShell = 4.0 / 3.0 * kPi * (std::pow(12.0, 3) - std::pow(11.0, 3));
+  const double analyticCore = 4.0 / 3.0 * kPi * std::pow(11.0, 3);
+  EXPECT_NEAR(shell, analyticShell, 0.02 * analyticShell);
+  EXPECT_NEAR(core, analyticCore, 0.01 * analyticCore);
+}
+
+TEST(DisplacedNearest, RendersTheSameBytesOnOneThreadAndOnMany) {
+  world::FabWorld w = testing::emptyWorld(100, 0.254, {50, 50, 50});
+  w.addObject(fabletObject(w, "bunny-closed-6k.obj", {0, 30, 0}, {25, 25, 18}, kSamples + "/fablets/Spikes.ofl",
+                           {{"light", "a"}, {"dark", "b"}, {"core", "a"}, {"height", 0.8}, {"period", 2.0},
+                            {"stripe", 3.0}, {"depth", 0.8}}));
+  const auto one = test::render(w, 1, "floyd-steinberg");
+  const auto many = test::render(w, 4, "floyd-steinberg");
+  ASSERT_EQ(one->layers().size(), many->layers().size());
+  EXPECT_GT(one->count(w.printer.slotOf(2)), 1000);
+  for (const auto& [layer, slots] : one->layers()) ASSERT_EQ(slots, many->layers().at(layer)) << "layer " << layer;
+}
+
+}  // namespace
+}  // namespace openfab::fablet
