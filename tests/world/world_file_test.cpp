@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "core/common/error.h"
 
 namespace openfab {
@@ -19,13 +21,15 @@ world::FabWorld parse(const std::string& body) {
 }
 
 TEST(WorldFile, EverySampleLoads) {
-  for (const char* name : {"default.fab", "armadillo.fab", "cylinders-3mf.fab", "fandisk-array.fab", "graded-bar.fab", "magic-postcard.fab", "marble-bunny.fab",
-                           "armadillo-shell.fab", "holes-armadillo.fab", "foam-bunny.fab", "foam-toy.fab",
-                           "marble-table.fab", "anisotropic-rods.fab"}) {
-    SCOPED_TRACE(name);
-    world::FabWorld w = world::loadFabWorld(kSamples + "/" + name);
+  int samples = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSamples)) {
+    if (entry.path().extension() != ".fab") continue;
+    SCOPED_TRACE(entry.path().string());
+    world::FabWorld w = world::loadFabWorld(entry.path());
     EXPECT_FALSE(w.objects.empty());
+    ++samples;
   }
+  EXPECT_GE(samples, 17);
 }
 
 TEST(WorldFile, SyntaxErrorNamesLineAndColumn) {
