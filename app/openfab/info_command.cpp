@@ -30,7 +30,7 @@ void runInfo(const std::string& path) {
   });
   for (const auto& o : placed) {
     const auto& b = o.bounds;
-    std::printf("object   %-20s priority %d, %zu triangles, x %.2f..%.2f y %.2f..%.2f z %.2f..%.2f mm, %d x %d x %d voxels\n",
+    std::printf("object   %-20s priority %d, %zu triangles cut layers, x %.2f..%.2f y %.2f..%.2f z %.2f..%.2f mm, %d x %d x %d voxels\n",
                 o.name.c_str(), o.priority, o.triangles.size(), b.colLo * frame.voxelSizeMm.x, b.colHi * frame.voxelSizeMm.x,
                 b.rowLo * frame.voxelSizeMm.y, b.rowHi * frame.voxelSizeMm.y, b.layerLo * frame.voxelSizeMm.z,
                 b.layerHi * frame.voxelSizeMm.z, b.colHi - b.colLo, b.rowHi - b.rowLo, b.layerHi - b.layerLo);

@@ -61,6 +61,7 @@ DisplacedNearest::DisplacedNearest(tessellate::SurfacePhase& phase, const voxel:
 
 void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   ++generation_;
+  const auto byRows = [](const glm::ivec3& a, const glm::ivec3& b) { return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x); };
   const std::vector<glm::ivec3> made = grid_.admit(voxels);
 
   // 1. Each new cell's flat candidates. The nearest displaced point P of a
@@ -75,8 +76,13 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
     flat[k] = flat_->collect(c, withSlack(d + 2 * grid_.cellRadius() + 2 * bound_));
   });
 
-  // 2. Displace what the chunk reaches: those lists, and the narrowed
-  //    lists of the cells made before.
+  // 2. Displace what the chunk reaches: the new cells' flat lists and
+  //    what the cells made before keep.
+  std::vector<glm::ivec3> cells;
+  cells.reserve(voxels.size());
+  for (const glm::ivec3& v : voxels) cells.push_back(v >> OctantGrid::kCellBits);
+  std::sort(cells.begin(), cells.end(), byRows);
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   std::vector<std::uint32_t> missing;
   auto need = [&](std::uint32_t id) {
     if (lastUsed_[id] == generation_) return;
@@ -85,9 +91,8 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   };
   for (const auto& list : flat)
     for (const NearestSurface::Candidate& c : list) need(c.triangle);
-  for (const glm::ivec3& v : voxels)
-    for (const OctantGrid::Octant& o : grid_.cell(v >> OctantGrid::kCellBits).octants)
-      for (const NearestSurface::Candidate& c : o.candidates) need(c.triangle);
+  for (const glm::ivec3& cell : cells)
+    for (std::uint32_t id : grid_.cell(cell).reach) need(id);
   std::sort(missing.begin(), missing.end());
   for (std::size_t i = 0; i < missing.size(); i += kPatchesPerBatch)
     displace(std::span(missing).subspan(i, std::min(kPatchesPerBatch, missing.size() - i)));
@@ -96,11 +101,24 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   tbb::parallel_for(std::size_t(0), made.size(), [&](std::size_t k) {
     std::vector<NearestSurface::Candidate> list = std::move(flat[k]);
     narrow(grid_.cellCentre(made[k]), grid_.cellRadius(), list);
-    for (OctantGrid::Octant& o : grid_.cell(made[k]).octants) {
+    OctantGrid::Cell& cell = grid_.cell(made[k]);
+    for (OctantGrid::Octant& o : cell.octants) {
       o.candidates = list;
       narrow(o.centre, grid_.octantRadius(), o.candidates);
     }
+    cell.reach.clear();
+    for (const OctantGrid::Octant& o : cell.octants)
+      for (const NearestSurface::Candidate& c : o.candidates) cell.reach.push_back(c.triangle);
+    std::sort(cell.reach.begin(), cell.reach.end());
+    cell.reach.erase(std::unique(cell.reach.begin(), cell.reach.end()), cell.reach.end());
+    cell.reach.shrink_to_fit();
   });
+
+  // 4. From here on the chunk needs only what its narrowed lists keep; the
+  //    rest of the flat candidates may go.
+  ++generation_;
+  for (const glm::ivec3& cell : cells)
+    for (std::uint32_t id : grid_.cell(cell).reach) lastUsed_[id] = generation_;
   evict();
 }
 
@@ -145,14 +163,15 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
 
 void DisplacedNearest::evict() {
   if (residentBytes_ <= cacheBytes_) return;
-  // Least recently used first; what this chunk needs stays even past the
-  // cap (its queries read it).
+  // Least recently used first, down to three quarters of the cap, so the
+  // scan over the patches does not run for every chunk; what this chunk
+  // needs stays even past the cap (its queries read it).
   std::vector<std::uint32_t> idle;
   for (std::uint32_t id = 0; id < resident_.size(); ++id)
     if (resident_[id] && lastUsed_[id] < generation_) idle.push_back(id);
   std::sort(idle.begin(), idle.end(), [&](auto a, auto b) { return std::tie(lastUsed_[a], a) < std::tie(lastUsed_[b], b); });
   for (std::uint32_t id : idle) {
-    if (residentBytes_ <= cacheBytes_) break;
+    if (residentBytes_ <= cacheBytes_ / 4 * 3) break;
     residentBytes_ -= resident_[id]->bytes();
     resident_[id].reset();
   }

@@ -74,8 +74,10 @@ const OctantGrid::Octant& OctantGrid::octant(const glm::ivec3& v) const {
 
 std::size_t OctantGrid::bytes() const {
   std::size_t n = cells_.size() * (sizeof(Cell) + 64);  // 64: the map's node
-  for (const auto& [key, cell] : cells_)
+  for (const auto& [key, cell] : cells_) {
     for (const Octant& o : cell.octants) n += o.candidates.capacity() * sizeof(NearestSurface::Candidate);
+    n += cell.reach.capacity() * sizeof(std::uint32_t);
+  }
   return n;
 }
 

@@ -32,6 +32,9 @@ class OctantGrid {
   };
   struct Cell {
     Octant octants[8];
+    // Every primitive some octant lists, for callers that must keep them
+    // available (displaced_nearest.h); empty otherwise.
+    std::vector<std::uint32_t> reach;
   };
 
   explicit OctantGrid(const voxel::VoxelFrame& frame);
