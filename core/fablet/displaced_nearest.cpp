@@ -155,7 +155,8 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
     std::array<glm::vec3, 3> flat;
     for (int c = 0; c < 3; ++c) flat[c] = glm::vec3(tessellate::cornerPosition(frames, patch.triangle, patch.corners[c]));
     resident_[ids[k]] =
-        std::make_unique<PatchGeometry>(patch.triangle, flat, base, positions, std::move(weights), micro.triangles);
+        std::make_unique<PatchGeometry>(patch.triangle, flat, base, std::move(positions), std::move(weights),
+                                        micro.triangles);
   });
   for (std::uint32_t id : ids) residentBytes_ += resident_[id]->bytes();
   displaced_ += ids.size();

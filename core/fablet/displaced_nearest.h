@@ -56,7 +56,7 @@ class DisplacedNearest final : public NearestIndex {
   // `phase` displaces the surface (its bound must be positive); it is
   // called from prepare() only, on the caller's thread.
   DisplacedNearest(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
-                   std::size_t cacheBytes = std::size_t(128) << 20);
+                   std::size_t cacheBytes = std::size_t(256) << 20);
 
   void prepare(std::span<const glm::ivec3> voxels) override;
   void queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const override;

@@ -10,6 +10,12 @@
 #include "core/openfl/kernel_abi.h"
 
 namespace openfab::fablet {
+namespace {
+
+// Voxels per group of nearest queries (see runChunk).
+constexpr std::size_t kNearestGroup = std::size_t(1) << 15;
+
+}  // namespace
 
 FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance,
                                      bool queriesNearest, std::shared_ptr<const NearestSurface> surface,
@@ -79,30 +85,40 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
   const engine::SlabInfo& slab = batch.slab;
   std::int32_t* items = reinterpret_cast<std::int32_t*>(kernel_->words("items").data());
   const bool nearest = nearest_ != nullptr;
-  if (nearest) {
-    // One voxel per cell a piece crosses is enough to name the cells.
-    std::vector<glm::ivec3> corners;
-    for (const Piece& piece : pieces) {
+  // Nearest queries go a group of pieces at a time: what one group's
+  // voxels reach (cells, displaced patches) is what the nearest-surface
+  // caches must hold at once, so groups bound their memory.
+  for (std::size_t g = 0; g < pieces.size();) {
+    auto length = [&](std::size_t i) { return std::size_t(pieces[i].x1 - pieces[i].x0); };
+    std::size_t end = g + 1, count = length(g);
+    if (!nearest) end = pieces.size();
+    while (end < pieces.size() && count + length(end) <= kNearestGroup) count += length(end++);
+    if (nearest) {
+      // One voxel per cell a piece crosses is enough to name the cells.
+      std::vector<glm::ivec3> corners;
+      for (std::size_t i = g; i < end; ++i) {
+        const engine::VoxelSpan& span = batch.spans[pieces[i].span];
+        const int y = slab.originRow + span.row, z = slab.firstLayer + span.layer;
+        for (std::int32_t x = slab.originColumn + pieces[i].x0, last = slab.originColumn + pieces[i].x1; x < last;
+             x = ((x >> OctantGrid::kCellBits) + 1) << OctantGrid::kCellBits)
+          corners.push_back({x, y, z});
+      }
+      nearest_->prepare(corners);
+    }
+    tbb::parallel_for(g, end, [&](std::size_t i) {
+      const Piece& piece = pieces[i];
       const engine::VoxelSpan& span = batch.spans[piece.span];
-      const int y = slab.originRow + span.row, z = slab.firstLayer + span.layer;
-      for (std::int32_t x = slab.originColumn + piece.x0, end = slab.originColumn + piece.x1; x < end;
-           x = ((x >> OctantGrid::kCellBits) + 1) << OctantGrid::kCellBits)
-        corners.push_back({x, y, z});
-    }
-    nearest_->prepare(corners);
+      for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
+        std::int32_t* item = items + 4 * (piece.first + std::size_t(x - piece.x0));
+        item[0] = slab.originColumn + x;
+        item[1] = slab.originRow + span.row;
+        item[2] = slab.firstLayer + span.layer;
+        item[3] = 0;
+      }
+      if (nearest) fillNearest(batch, piece);
+    });
+    g = end;
   }
-  tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
-    const Piece& piece = pieces[i];
-    const engine::VoxelSpan& span = batch.spans[piece.span];
-    for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
-      std::int32_t* item = items + 4 * (piece.first + std::size_t(x - piece.x0));
-      item[0] = slab.originColumn + x;
-      item[1] = slab.originRow + span.row;
-      item[2] = slab.firstLayer + span.layer;
-      item[3] = 0;
-    }
-    if (nearest) fillNearest(batch, piece);
-  });
 
   // voxelCenter = origin + (voxelIndex + 0.5) * voxelSize with the global
   // voxel index: the lattice origin is the build volume's corner.

@@ -10,7 +10,8 @@
 //   2. fills each voxel's nearest record when the fablet uses distance() or
 //      @nearest varyings: exact, from the base mesh (nearest_cells.h) or,
 //      when the fablet displaces the surface, from its micro geometry
-//      (displaced_nearest.h),
+//      (displaced_nearest.h), a group of 2^15 voxels at a time so that what
+//      the nearest caches must hold at once stays bounded,
 //   3. runs the kernel on the device (a GPU, or lavapipe on the CPU),
 //   4. copies the compositions into the slab's mixture grid.
 // Voxels are processed in span order and every step is a pure function of

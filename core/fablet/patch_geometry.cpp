@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -25,9 +26,13 @@ float limitSquared(float best, float tolerance) {
 }  // namespace
 
 PatchGeometry::PatchGeometry(std::uint32_t triangle, const std::array<glm::vec3, 3>& flat,
-                             const std::vector<glm::vec3>& base, const std::vector<glm::vec3>& positions,
-                             std::vector<glm::vec3> weights, std::vector<std::array<std::uint32_t, 3>> triangles)
-    : triangle_(triangle), weights_(std::move(weights)), triangles_(std::move(triangles)) {
+                             const std::vector<glm::vec3>& base, std::vector<glm::vec3> positions,
+                             std::vector<glm::vec3> weights, const std::vector<std::array<std::uint32_t, 3>>& triangles)
+    : triangle_(triangle), positions_(std::move(positions)), weights_(std::move(weights)) {
+  if (positions_.size() > 0xffff) throw std::length_error("PatchGeometry: more than 65535 micro vertices in a patch");
+  triangles_.reserve(triangles.size());
+  for (const auto& t : triangles)
+    triangles_.push_back({std::uint16_t(t[0]), std::uint16_t(t[1]), std::uint16_t(t[2])});
   prism_.flat = {flat[0], flat[1], flat[2]};
   const glm::vec3 cross = glm::cross(flat[1] - flat[0], flat[2] - flat[0]);
   if (glm::length(cross) > 0) {
@@ -35,24 +40,22 @@ PatchGeometry::PatchGeometry(std::uint32_t triangle, const std::array<glm::vec3,
     prism_.offset = glm::dot(prism_.normal, flat[0]);
     prism_.lo = std::numeric_limits<float>::infinity();
     prism_.hi = -prism_.lo;
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-      const float h = glm::dot(prism_.normal, positions[i]) - prism_.offset;
+    for (std::size_t i = 0; i < positions_.size(); ++i) {
+      const float h = glm::dot(prism_.normal, positions_[i]) - prism_.offset;
       prism_.lo = std::min(prism_.lo, h);
       prism_.hi = std::max(prism_.hi, h);
-      const glm::vec3 d = positions[i] - base[i];
+      const glm::vec3 d = positions_[i] - base[i];
       prism_.grow = std::max(prism_.grow, glm::length(d - glm::dot(d, prism_.normal) * prism_.normal));
     }
   }
   const auto n = static_cast<std::uint32_t>(triangles_.size());
   std::vector<glm::vec3> centroids(n);
-  micro_.resize(n);
+  planes_.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {
-    const auto& t = triangles_[i];
-    const Corners k{positions[t[0]], positions[t[1]], positions[t[2]]};
+    const Corners k = corners(i);
     const glm::vec3 normal = glm::cross(k.b - k.a, k.c - k.a);
     const float length = glm::length(normal);
-    micro_[i].plane = length > 0 ? glm::vec4(normal / length, glm::dot(normal / length, k.a)) : glm::vec4(0.0f);
-    micro_[i].corners = k;
+    planes_[i] = length > 0 ? glm::vec4(normal / length, glm::dot(normal / length, k.a)) : glm::vec4(0.0f);
     centroids[i] = (k.a + k.b + k.c) / 3.0f;
   }
   nodes_.reserve(2 * (n / kLeafTriangles + 1));
@@ -65,7 +68,7 @@ void PatchGeometry::build(std::uint32_t node, std::uint32_t first, std::uint32_t
   glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
   glm::vec3 clo = lo, chi = hi;
   for (std::uint32_t i = first; i < first + count; ++i) {
-    const Corners& k = micro_[i].corners;
+    const Corners k = corners(i);
     for (const glm::vec3& v : {k.a, k.b, k.c}) {
       lo = glm::min(lo, v);
       hi = glm::max(hi, v);
@@ -86,16 +89,16 @@ void PatchGeometry::build(std::uint32_t node, std::uint32_t first, std::uint32_t
   std::nth_element(order.begin(), order.begin() + half, order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return centroids[a][axis] < centroids[b][axis] || (centroids[a][axis] == centroids[b][axis] && a < b);
   });
-  std::vector<std::array<std::uint32_t, 3>> tris(count);
-  std::vector<MicroTriangle> micro(count);
+  std::vector<std::array<std::uint16_t, 3>> tris(count);
+  std::vector<glm::vec4> planes(count);
   std::vector<glm::vec3> cents(count);
   for (std::uint32_t k = 0; k < count; ++k) {
     tris[k] = triangles_[order[k]];
-    micro[k] = micro_[order[k]];
+    planes[k] = planes_[order[k]];
     cents[k] = centroids[order[k]];
   }
   std::copy(tris.begin(), tris.end(), triangles_.begin() + first);
-  std::copy(micro.begin(), micro.end(), micro_.begin() + first);
+  std::copy(planes.begin(), planes.end(), planes_.begin() + first);
   std::copy(cents.begin(), cents.end(), centroids.begin() + first);
 
   // The two children are adjacent: an inner node stores the first.
@@ -133,10 +136,10 @@ float PatchGeometry::lowerBound(const glm::vec3& p) const {
 
 void PatchGeometry::test(const glm::vec3& p, std::uint32_t patch, std::uint32_t micro, MicroHit& best,
                          float limit) const {
-  const MicroTriangle& m = micro_[micro];
+  const glm::vec4& plane = planes_[micro];
   // The plane is nearer than the triangle: if it cannot improve, neither can the triangle.
-  if (std::abs(glm::dot(glm::vec3(m.plane), p) - m.plane.w) > limit) return;
-  const Corners& t = m.corners;
+  if (std::abs(glm::dot(glm::vec3(plane), p) - plane.w) > limit) return;
+  const Corners t = corners(micro);
   const NearestPoint h = NearestSurface::closestOnTriangle(p, t.a, t.b, t.c);
   if (best.improvedBy(h.distance, patch, micro)) best = {h.distance, patch, micro, h.point, h.weights};
 }
@@ -176,8 +179,8 @@ NearestPoint PatchGeometry::resolve(const MicroHit& hit) const {
 }
 
 std::size_t PatchGeometry::bytes() const {
-  return sizeof(*this) + weights_.capacity() * sizeof(glm::vec3) +
-         triangles_.capacity() * sizeof(triangles_[0]) + micro_.capacity() * sizeof(MicroTriangle) +
+  return sizeof(*this) + (positions_.capacity() + weights_.capacity()) * sizeof(glm::vec3) +
+         triangles_.capacity() * sizeof(triangles_[0]) + planes_.capacity() * sizeof(glm::vec4) +
          nodes_.capacity() * sizeof(Node);
 }
 

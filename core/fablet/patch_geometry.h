@@ -36,8 +36,8 @@ class PatchGeometry {
   // `weights`: each vertex in the base triangle `triangle`; `triangles`:
   // index triples.
   PatchGeometry(std::uint32_t triangle, const std::array<glm::vec3, 3>& flat, const std::vector<glm::vec3>& base,
-                const std::vector<glm::vec3>& positions, std::vector<glm::vec3> weights,
-                std::vector<std::array<std::uint32_t, 3>> triangles);
+                std::vector<glm::vec3> positions, std::vector<glm::vec3> weights,
+                const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
   std::uint32_t baseTriangle() const { return triangle_; }
 
@@ -71,13 +71,6 @@ class PatchGeometry {
   struct Corners {
     glm::vec3 a, b, c;
   };
-  // A micro triangle as a query reads it: its plane (unit normal, offset;
-  // zero when degenerate), which rejects most triangles of a leaf with one
-  // dot product, and its corners.
-  struct MicroTriangle {
-    glm::vec4 plane;
-    Corners corners;
-  };
   // The flat patch grown in its plane by the longest tangential
   // displacement, between the lowest and the highest displaced height
   // above the plane. Every micro vertex lies in it, and it is convex, so it
@@ -91,13 +84,23 @@ class PatchGeometry {
     float offset = 0, lo = 0, hi = 0, grow = 0;
   };
   float prismDistance(const glm::vec3& p) const;
+  Corners corners(std::uint32_t micro) const {
+    const auto& t = triangles_[micro];
+    return {positions_[t[0]], positions_[t[1]], positions_[t[2]]};
+  }
   void build(std::uint32_t node, std::uint32_t first, std::uint32_t count, std::vector<glm::vec3>& centroids);
   static float boxDistanceSquared(const glm::vec3& p, const glm::vec3& lo, const glm::vec3& hi);
 
+  // A cache entry is a few tens of bytes per micro triangle: vertices and
+  // their weights once, 16-bit corner indices (a patch has at most a few
+  // thousand vertices), and a plane per triangle (unit normal, offset;
+  // zero when degenerate), which rejects most triangles of a leaf with one
+  // dot product before their corners are read.
   std::uint32_t triangle_;
+  std::vector<glm::vec3> positions_;                      // per micro vertex
   std::vector<glm::vec3> weights_;                        // per micro vertex
-  std::vector<std::array<std::uint32_t, 3>> triangles_;   // in leaf order
-  std::vector<MicroTriangle> micro_;                      // of triangles_, positions copied
+  std::vector<std::array<std::uint16_t, 3>> triangles_;   // in leaf order
+  std::vector<glm::vec4> planes_;                         // of triangles_
   std::vector<Node> nodes_;
   Prism prism_;
 };
