@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
     mesh = worldFile;
   } else {
     std::optional<world::FabletBinding> binding;
-    if (!fablet.empty()) binding = world::FabletBinding{fablet, nlohmann::json::parse(uniforms)};
+    if (!fablet.empty()) binding = world::FabletBinding{fablet, nlohmann::json::parse(uniforms), std::nullopt};
     w = bench::armadilloWorld(mesh, heightIn * 25.4, 400, liftMm, binding);
   }
   w.validate();

@@ -117,8 +117,9 @@ void DisplacedNearestBlock(benchmark::State& state) {
                                              std::nullopt};
   auto stage = std::make_shared<fablet::FabletRuntime>()->makeStage(w, w.objects[0], {});
   const voxel::VoxelFrame frame = engine::frameOf(w.printer);
+  // The block is placed from the undisplaced world: placing needs no fablet.
   queryBlock(state, [&] { return std::make_unique<fablet::DisplacedNearest>(*stage->surfacePhase(), frame); },
-             middleBlock(w));
+             middleBlock(armadilloWorld()));
 }
 BENCHMARK(DisplacedNearestBlock)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -13,24 +13,27 @@
 //     A BVH of the flat patches gives each new cell (octant_grid.h) the
 //     patches that can hold the nearest point of one of its voxels. This
 //     level needs no displacement.
-//  2. The patches a chunk of voxels can reach are tessellated and displaced
-//     on demand (displaced_patches.h, the same code as the voxelizer, so the
-//     same bits) into PatchGeometry: micro triangles in a small BVH. They
-//     stay in a cache of fixed size, least recently used first out, since
-//     neighbouring slabs reach mostly the same patches.
+//  2. The patches a group of voxels can reach are tessellated and
+//     displaced on demand (displaced_patches.h, the same code as the
+//     voxelizer, so the same bits) into PatchGeometry: micro triangles in a
+//     small BVH. They stay in a cache of fixed size, least recently used
+//     first out, since neighbouring groups and slabs reach mostly the same
+//     patches.
 //
 // Once a new cell's patches are displaced, its list, then each octant's,
 // is narrowed to the patches that can hold the nearest point of one of
-// their voxels, judged by their displaced geometry (PatchGeometry::lowerBound: the box
-// or the prism a patch's relief lies in). A voxel's query scans that list
+// their voxels, judged by their displaced geometry
+// (PatchGeometry::lowerBound: the box or the prism a patch's relief lies
+// in). Each cell keeps the union of its octants' lists, which is what must
+// stay in the cache while it is queried. A voxel's query scans that list
 // nearest first and stops when the bound exceeds the best distance found;
 // the patch's BVH skips the rest. Along a run of voxels the previous
 // voxel's nearest micro triangle starts the search with a tight bound;
 // the chain restarts at every cell boundary (x a multiple of 8), so what a
 // voxel gets does not depend on where its run began.
 //
-// Distances are exact to a tenth of a voxel (kTolerance): never below the
-// true distance, at most that much above it. Deep inside a rounded part a
+// Distances are exact to a quarter of a voxel (kTolerance): never below
+// the true distance, at most that much above it. Deep inside a rounded part a
 // whole cap of micro geometry lies within a hair of the nearest distance,
 // and only a tolerance lets the search skip it. A query is a function of
 // its voxel alone (its octant's list, the patches, fixed search orders),

@@ -39,8 +39,6 @@ class PatchGeometry {
                 std::vector<glm::vec3> positions, std::vector<glm::vec3> weights,
                 const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
-  std::uint32_t baseTriangle() const { return triangle_; }
-
   // A lower bound of the distance from p to the patch's micro triangles,
   // 1-Lipschitz in p: the distance to its box or, where larger, to its
   // prism (see Prism).

@@ -32,7 +32,7 @@ world::Object fabletObject(world::FabWorld& w, const std::string& name, const st
   o.name = name;
   o.shape = w.addShape(name, geometry::readMeshFile(kSamples + "/meshes/" + mesh));
   o.transform = world::composeTransform(glm::dvec3(scale), glm::dvec3(0), at);
-  o.fablet = world::FabletBinding{kSamples + "/fablets/" + fablet, std::move(uniforms)};
+  o.fablet = world::FabletBinding{kSamples + "/fablets/" + fablet, std::move(uniforms), std::nullopt};
   return o;
 }
 

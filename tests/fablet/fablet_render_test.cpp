@@ -40,7 +40,8 @@ world::FabWorld postcardWorld() {
   o.fablet = world::FabletBinding{
       kSamples + "/fablets/MagicPostcard.ofl",
       {{"border", {0.05, 0.05}}, {"textureDepth", 0.3}, {"maxThickness", 1.0}, {"fg", "spot"}, {"bg", "spot"},
-       {"white", "a"}, {"black", "b"}}};
+       {"white", "a"}, {"black", "b"}},
+      std::nullopt};
   w.addObject(o);
   return w;
 }
@@ -149,7 +150,7 @@ TEST(FabletRender, NearestUvOnTheSpotMeshMatchesBruteForce) {
   o.name = "spot";
   o.shape = w.addShape("spot", geometry::readMeshFile(kSamples + "/meshes/spot.obj"));
   o.transform = world::composeTransform(glm::dvec3(15), glm::dvec3(0), {20, 20, 20});
-  o.fablet = world::FabletBinding{path, {{"a", "a"}, {"b", "b"}}};
+  o.fablet = world::FabletBinding{path, {{"a", "a"}, {"b", "b"}}, std::nullopt};
   w.addObject(o);
   auto stage = runtime()->makeStage(w, w.objects[0], {});
 

@@ -23,7 +23,7 @@ world::FabWorld marbleWorld(nlohmann::json uniforms) {
   world::Object o;
   o.name = "block";
   o.shape = w.addShape("block", testing::boxMesh({10, 10, 0}, {14, 13, 3}));
-  o.fablet = world::FabletBinding{std::string(OPENFAB_SAMPLES) + "/fablets/Marble.ofl", std::move(uniforms)};
+  o.fablet = world::FabletBinding{std::string(OPENFAB_SAMPLES) + "/fablets/Marble.ofl", std::move(uniforms), std::nullopt};
   w.addObject(o);
   return w;
 }
