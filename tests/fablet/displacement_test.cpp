@@ -12,6 +12,7 @@
 #include "core/engine/render.h"
 #include "core/fablet/fablet_runtime.h"
 #include "core/geometry/mesh_reader.h"
+#include "core/tessellate/displaced_patches.h"
 #include "core/tessellate/micro_patch.h"
 #include "core/world/transform.h"
 #include "tests/fablet/fablet_test_support.h"
@@ -99,7 +100,7 @@ TEST(Displacement, TheIntervalBoundContainsEverySampledDisplacement) {
   // Every micro vertex of the whole surface.
   std::vector<tessellate::Patch> patches;
   for (std::uint32_t t = 0; t < phase->frames().triangleCount(); ++t)
-    tessellate::splitTriangle(phase->frames(), t, 32 * phase->microEdge(), patches);
+    tessellate::splitTriangle(phase->frames(), t, tessellate::patchEdge(*phase), patches);
   std::vector<tessellate::SurfacePoint> points;
   tessellate::MicroTriangulation scratch;
   tessellate::MicroPatch micro;
