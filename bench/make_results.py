@@ -82,6 +82,16 @@ dither = load("dither.json")
 if dither:
     lines += ["## Dithering", "", "See `bench/results/dither.json` and docs/dithering.md "
               "(per method, slab and thread count, before and after).", ""]
+    tiles = dither.get("tile_dithering")
+    if tiles:
+        run = tiles["run"]
+        lines += [f"Graded slab {run['slab']['nx']} x {run['slab']['ny']} x {run['slab']['layers']}, "
+                  f"{run['threads']} threads (same run):", "",
+                  "| method | Mvoxel/s | 1 thread | ditherer MB |", "|---|---|---|---|"]
+        for m in run["slabs"][0]["dither"]:
+            lines.append(f"| {m['method']} | {m['voxels_per_second'] / 1e6:.1f} | "
+                         f"{m['voxels_per_second_1_thread'] / 1e6:.1f} | {m['ditherer_bytes_for_slab'] / 1e6:.1f} |")
+        lines.append("")
 out = os.path.join(root, "RESULTS.md")
 open(out, "w").write("\n".join(lines))
 print(open(out).read())

@@ -1,6 +1,6 @@
 // Dithering throughput on a 12-inch print's slab (3600 x 3600 voxels at
 // 300 DPI by default) for every ditherer, at one thread and at all threads,
-// with the memory each holds; the blue-noise mask's generation and
+// with the memory each holds (tile dithering on the graded slab); the blue-noise mask's generation and
 // cached-load cost; FEA solve times for the paper's 4,800-element bar and a
 // 100k-element part. Writes one JSON object (stdout or --json).
 //
@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,8 @@
 #include "core/common/memory.h"
 #include "core/dither/blue_noise_mask.h"
 #include "core/dither/error_diffusion_ditherer.h"
+#include "core/dither/tile_ditherer.h"
+#include "core/tiles/tile_library.h"
 #include "core/fea/tensile_test.h"
 
 using namespace openfab;
@@ -92,9 +95,11 @@ nlohmann::json feaSolve(int nx, int ny, int nz, fea::Support support) {
 
 // Dithers one warm-up slab (fetches the blue-noise mask, sizes the error
 // plane), then `slabs` consecutive slabs, timed.
-nlohmann::json timeMethod(const char* name, const engine::MixtureGrid& grid, int nx, int ny, int nz, int slabs,
-                          std::vector<std::uint8_t>& slots) {
-  auto d = dither::makeDitherer(name);
+using MakeDitherer = std::function<std::unique_ptr<dither::Ditherer>()>;
+
+nlohmann::json timeMethod(const std::string& name, const MakeDitherer& make, const engine::MixtureGrid& grid, int nx,
+                          int ny, int nz, int slabs, std::vector<std::uint8_t>& slots) {
+  auto d = make();
   const dither::SlabShape first{nx, ny, nz, 0};
   d->ditherSlab(grid, first, slots);
   const auto t0 = std::chrono::steady_clock::now();
@@ -147,6 +152,15 @@ int main(int argc, char** argv) {
                                  {"read_ok", ok}};
     std::filesystem::remove(file);
   }
+  // The paper's 3x3 level-0 library, built here (under a second).
+  dither::TileDitherSpec tileSpec;
+  {
+    tiles::LibraryOptions options;
+    options.side = 3;
+    tileSpec.patterns = tiles::buildLibrary(options).top();
+    tileSpec.softModulus = options.soft, tileSpec.hardModulus = options.hard;
+    tileSpec.softSlot = 1, tileSpec.hardSlot = 2;
+  }
   nlohmann::json scenes = nlohmann::json::array();
   for (const char* scene : {"graded-2", "plate-16"}) {
     if (!only.empty() && only != scene) continue;
@@ -154,15 +168,21 @@ int main(int argc, char** argv) {
     const engine::MixtureGrid grid = plate ? plateSlab(nx, ny, nz) : gradedSlab(nx, ny, nz);
     std::vector<std::uint8_t> slots(grid.voxelCount());
     nlohmann::json methods = nlohmann::json::array();
-    for (const char* name : {"threshold", "floyd-steinberg", "error-diffusion-3d", "blue-noise"}) {
-      nlohmann::json m = timeMethod(name, grid, nx, ny, nz, slabs, slots);
+    std::vector<std::pair<std::string, MakeDitherer>> ditherers;
+    for (const char* name : {"threshold", "floyd-steinberg", "error-diffusion-3d", "blue-noise"})
+      ditherers.push_back({name, [name] { return dither::makeDitherer(name, world::FabWorld{}); }});
+    // Tiles of the graded pair (slots 1 and 2) only: the plate's parts are
+    // other materials, which the tile ditherer merely thresholds.
+    if (!plate) ditherers.push_back({"tiles-3x3-tensile", [&] { return std::make_unique<dither::TileDitherer>(tileSpec); }});
+    for (const auto& [name, make] : ditherers) {
+      nlohmann::json m = timeMethod(name, make, grid, nx, ny, nz, slabs, slots);
       const double all = m["voxels_per_second"];
       const nlohmann::json single =
-          tbb::task_arena(1).execute([&] { return timeMethod(name, grid, nx, ny, nz, slabs, slots); });
+          tbb::task_arena(1).execute([&] { return timeMethod(name, make, grid, nx, ny, nz, slabs, slots); });
       const double one = single["voxels_per_second"];
       m["voxels_per_second_1_thread"] = one;
       m["voxels_per_cpu_second_1_thread"] = single["voxels_per_cpu_second"];
-      std::fprintf(stderr, "%-9s %-20s %7.1f Mvoxel/s (%d threads) %7.1f (1 thread)\n", scene, name, all / 1e6,
+      std::fprintf(stderr, "%-9s %-20s %7.1f Mvoxel/s (%d threads) %7.1f (1 thread)\n", scene, name.c_str(), all / 1e6,
                    threads, one / 1e6);
       methods.push_back(m);
     }

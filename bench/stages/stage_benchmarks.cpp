@@ -159,7 +159,7 @@ void FloydSteinbergLayer(benchmark::State& state) {
       const float amounts[2] = {1 - t, t};
       mixtures.set(std::size_t(y) * n + x, slots, amounts);
     }
-  auto ditherer = dither::makeDitherer("floyd-steinberg");
+  auto ditherer = dither::makeDitherer("floyd-steinberg", world::FabWorld{});
   std::vector<std::uint8_t> out(std::size_t(n) * n);
   for (auto _ : state) ditherer->ditherSlab(mixtures, {n, n, 1, 0}, out);
   state.SetItemsProcessed(state.iterations() * std::int64_t(n) * n);

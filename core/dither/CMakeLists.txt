@@ -1,5 +1,6 @@
 # The dither stage (thesis §4.6, §6.1): threshold, Floyd-Steinberg per
-# layer, 3D error diffusion, blue-noise ordered dithering, quality report.
+# layer, 3D error diffusion, blue-noise ordered dithering, tile dithering,
+# quality report.
 add_library(openfab_dither STATIC
   ditherer.cpp
   material_channels.cpp
@@ -9,7 +10,8 @@ add_library(openfab_dither STATIC
   error_diffusion_ditherer.cpp
   blue_noise_mask.cpp
   blue_noise_ditherer.cpp
+  tile_ditherer.cpp
   dither_quality.cpp)
 openfab_target_defaults(openfab_dither)
-target_link_libraries(openfab_dither PUBLIC openfab_common openfab_engine nlohmann_json::nlohmann_json
+target_link_libraries(openfab_dither PUBLIC openfab_common openfab_engine openfab_tiles nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb)

@@ -6,6 +6,7 @@
 #include "core/common/error.h"
 #include "core/dither/blue_noise_ditherer.h"
 #include "core/dither/error_diffusion_ditherer.h"
+#include "core/dither/tile_ditherer.h"
 
 namespace openfab::dither {
 
@@ -32,13 +33,14 @@ void ThresholdDitherer::ditherSlab(const engine::MixtureGrid& mixtures, const Sl
                     });
 }
 
-std::unique_ptr<Ditherer> makeDitherer(const std::string& name) {
+std::unique_ptr<Ditherer> makeDitherer(const std::string& name, const world::FabWorld& world) {
   if (name == "threshold") return std::make_unique<ThresholdDitherer>();
   if (name == "floyd-steinberg") return std::make_unique<ErrorDiffusionDitherer>(DiffusionMode::Layer);
   if (name == "error-diffusion-3d") return std::make_unique<ErrorDiffusionDitherer>(DiffusionMode::Volume);
   if (name == "blue-noise") return std::make_unique<BlueNoiseDitherer>();
+  if (name == "tiles") return std::make_unique<TileDitherer>(TileDitherSpec::fromWorld(world));
   throw InputError("dither", "unknown ditherer '" + name +
-                                 "' (known: threshold, floyd-steinberg, error-diffusion-3d, blue-noise)");
+                                 "' (known: threshold, floyd-steinberg, error-diffusion-3d, blue-noise, tiles)");
 }
 
 }  // namespace openfab::dither

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/engine/mixture.h"
+#include "core/world/fab_world.h"
 
 namespace openfab::dither {
 
@@ -28,6 +29,9 @@ class Ditherer {
                           std::span<std::uint8_t> slots) = 0;
   // Extra bytes this ditherer holds for a slab of this shape (budgeting).
   virtual std::size_t bytesFor(const SlabShape& shape) const { return 0; }
+  // Slabs must start and end at global layers that are multiples of this
+  // (the top of the print excepted): 3D tiles span that many layers.
+  virtual int layerMultiple() const { return 1; }
 };
 
 // Threshold dithering: every voxel takes the material with the largest
@@ -44,8 +48,9 @@ class ThresholdDitherer final : public Ditherer {
 engine::MaterialSlot largestShare(const engine::MixtureGrid& mixtures, std::size_t v);
 
 // Creates a ditherer by name: "threshold", "floyd-steinberg" (per layer),
-// "error-diffusion-3d" (across layers too) or "blue-noise" (ordered). Throws InputError listing
-// the known names for an unknown one.
-std::unique_ptr<Ditherer> makeDitherer(const std::string& name);
+// "error-diffusion-3d" (across layers too), "blue-noise" (ordered) or
+// "tiles" (the world's render.tiles). Throws InputError listing the known
+// names for an unknown one.
+std::unique_ptr<Ditherer> makeDitherer(const std::string& name, const world::FabWorld& world);
 
 }  // namespace openfab::dither

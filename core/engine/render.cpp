@@ -86,7 +86,7 @@ class Renderer {
     }
 
     const std::string ditherName = options_.dither.empty() ? world_.render.dither : options_.dither;
-    ditherer_ = dither::makeDitherer(ditherName);
+    ditherer_ = dither::makeDitherer(ditherName, world_);
 
     slab_.columns = extent_.voxels.colHi - extent_.voxels.colLo;
     slab_.rows = extent_.voxels.rowHi - extent_.voxels.rowLo;
@@ -101,12 +101,15 @@ class Renderer {
 
     const std::size_t layerVoxels = std::size_t(slab_.columns) * slab_.rows;
     const int threads = tbb::this_task_arena::max_concurrency();
-    dither::SlabShape oneLayer{slab_.columns, slab_.rows, 1, 0};
-    const std::size_t bytesPerLayer =
-        layerVoxels * (MixtureGrid::bytesPerVoxel(capacity_) + 1) + ditherer_->bytesFor(oneLayer);
+    // What the ditherer holds whatever the slab height (an error plane, a
+    // layer of tiles) is counted once; what grows with it, per layer.
+    const std::size_t ditherFixed = ditherer_->bytesFor({slab_.columns, slab_.rows, 0, 0});
+    const std::size_t ditherPerLayer = ditherer_->bytesFor({slab_.columns, slab_.rows, 1, 0}) - ditherFixed;
+    const std::size_t bytesPerLayer = layerVoxels * (MixtureGrid::bytesPerVoxel(capacity_) + 1) + ditherPerLayer;
     // Per-thread layer scratch is outside the slab but inside the budget.
-    const std::size_t scratch = std::size_t(threads) * layerVoxels * kOwnerBytes;
+    const std::size_t scratch = std::size_t(threads) * layerVoxels * kOwnerBytes + ditherFixed;
     plan_ = planSlabs(options_.memoryBudgetBytes, scratch, bytesPerLayer, last - first + 1, threads);
+    layerMultiple_ = ditherer_->layerMultiple();
 
     // Support (thesis §6.1): the depth map is computed before streaming,
     // since support below an overhang is printed long before the overhang.
@@ -135,7 +138,7 @@ class Renderer {
     const int resumeAt = sink_.resumeFromLayer();
     if (resumeAt > first) first = std::min(resumeAt, last + 1);
 
-    const int maxSlab = std::max(plan_.firstSlabLayers, plan_.slabLayers);
+    const int maxSlab = std::max({plan_.firstSlabLayers, plan_.slabLayers, layerMultiple_});
     mixtures_ = MixtureGrid(layerVoxels * maxSlab, capacity_);
     slots_.assign(layerVoxels * maxSlab, 0);
     ledger_.add(plan_.bytesPerLayer * maxSlab + scratch);
@@ -153,7 +156,7 @@ class Renderer {
     int done = 0;
     for (int layer = first; layer <= last;) {
       if (options_.cancel) options_.cancel->throwIfCancelled();
-      const int height = std::min(done == 0 ? plan_.firstSlabLayers : plan_.slabLayers, last - layer + 1);
+      const int height = slabHeight(layer, done == 0 ? plan_.firstSlabLayers : plan_.slabLayers, last);
       slab_.firstLayer = layer;
       slab_.layers = height;
       mixtures_.resize(layerVoxels * height);
@@ -197,6 +200,19 @@ class Renderer {
 
  private:
   std::string label() const { return world_.file.empty() ? "fab world" : world_.file.string(); }
+
+  // The planned height, cut to end at a multiple of the ditherer's layer
+  // multiple (3D tiles), or grown to the first such layer when the plan is
+  // shorter than that.
+  int slabHeight(int layer, int planned, int last) const {
+    int end = std::min(layer + planned, last + 1);  // exclusive
+    if (layerMultiple_ > 1 && end <= last) {
+      const int m = layerMultiple_;
+      end = std::max(end / m * m, (layer / m + 1) * m);
+      end = std::min(end, last + 1);
+    }
+    return end - layer;
+  }
 
   static double seconds(Clock::time_point since) {
     return std::chrono::duration<double>(Clock::now() - since).count();
@@ -324,6 +340,7 @@ class Renderer {
   SlabInfo slab_;
   SlabPlan plan_;
   int capacity_ = 1;
+  int layerMultiple_ = 1;
   std::unique_ptr<dither::Ditherer> ditherer_;
   dither::DitherQuality quality_;
   std::unique_ptr<support::SupportMap> support_;

@@ -4,6 +4,7 @@
 add_library(openfab_tiles STATIC
   tile_pattern.cpp
   tile_library.cpp
+  tile_chooser.cpp
   tile_dither.cpp
   tensile_bar_evaluation.cpp
   mask_images.cpp

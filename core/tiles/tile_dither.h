@@ -25,11 +25,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/tiles/tile_chooser.h"
 #include "core/tiles/tile_library.h"
 
 namespace openfab::tiles {
-
-enum class TileDiffusion { None, FloydSteinberg, Tensile, TensileAlongLoad };
 
 // Element grid with a target modulus per element; <= 0 marks elements
 // outside the part. Element (x, y, z) is target[(z*ny + y)*nx + x].
@@ -42,9 +41,5 @@ struct ModulusGrid {
 // only used by TensileAlongLoad.
 std::vector<std::uint8_t> ditherTiles(const ModulusGrid& grid, const std::vector<TilePattern>& library,
                                       TileDiffusion diffusion, int loadAxis = 1);
-
-// Index of the pattern whose modulus is closest to `modulus` (library
-// sorted by modulus).
-std::size_t closestPattern(const std::vector<TilePattern>& library, double modulus);
 
 }  // namespace openfab::tiles

@@ -118,6 +118,13 @@ void FabWorld::validate() const {
       }
     }
   }
+  if (render.tiles) {
+    const std::string tw = label(*this) + ": render.tiles";
+    for (auto [id, field] : {std::pair{render.tiles->softMaterialId, "soft"}, {render.tiles->hardMaterialId, "hard"}})
+      if (!findMaterial(id)) throw InputError(tw, std::string("field '") + field + "': unknown material id " + std::to_string(id));
+    if (render.tiles->softMaterialId == render.tiles->hardMaterialId)
+      throw InputError(tw, "fields 'soft' and 'hard' name the same material");
+  }
 }
 
 }  // namespace openfab::world

@@ -66,9 +66,22 @@ struct Object {
   std::optional<GradedBinding> graded;
 };
 
+// Tile dithering (digital material design paper §5) of the voxels graded
+// between two printer materials, with a tile library made by
+// `openfab tiles build`.
+struct TileDitherSettings {
+  std::filesystem::path library;
+  int softMaterialId = 0;
+  int hardMaterialId = 0;
+  std::string diffusion = "tensile";  // closest, floyd-steinberg, tensile, tensile-along-load
+  std::optional<int> loadAxis;        // 0 x, 1 y, 2 z; needed by tensile-along-load
+  std::optional<int> level;           // library level; unset: the highest
+};
+
 struct RenderSettings {
   std::string dither = "threshold";
   bool support = true;
+  std::optional<TileDitherSettings> tiles;  // used when dither is "tiles"
 };
 
 struct FabWorld {

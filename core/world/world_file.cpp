@@ -75,6 +75,30 @@ std::filesystem::path resolve(const std::filesystem::path& base, const std::stri
   return path.is_absolute() ? path : (base / path).lexically_normal();
 }
 
+TileDitherSettings parseTileDither(const JsonFields& f, const std::filesystem::path& base) {
+  f.allowOnly({"library", "soft", "hard", "diffusion", "load_axis", "level"});
+  TileDitherSettings t;
+  t.library = resolve(base, f.string("library"));
+  if (!std::filesystem::is_regular_file(t.library)) f.fail("library", "file not found: " + t.library.string());
+  t.softMaterialId = f.integer("soft");
+  t.hardMaterialId = f.integer("hard");
+  t.diffusion = f.string("diffusion", t.diffusion);
+  if (t.diffusion != "closest" && t.diffusion != "floyd-steinberg" && t.diffusion != "tensile" &&
+      t.diffusion != "tensile-along-load")
+    f.fail("diffusion", "unknown '" + t.diffusion + "' (known: closest, floyd-steinberg, tensile, tensile-along-load)");
+  if (f.has("load_axis")) {
+    const std::string axis = f.string("load_axis");
+    if (axis != "x" && axis != "y" && axis != "z") f.fail("load_axis", "expected \"x\", \"y\" or \"z\"");
+    t.loadAxis = axis[0] - 'x';
+  }
+  if (t.diffusion == "tensile-along-load" && !t.loadAxis) f.fail("load_axis", "tensile-along-load needs the load axis");
+  if (f.has("level")) {
+    t.level = f.integer("level");
+    if (*t.level < 0) f.fail("level", "must be >= 0");
+  }
+  return t;
+}
+
 Texture loadTexture(const JsonFields& f, const std::filesystem::path& base) {
   Texture t;
   t.name = f.string("name");
@@ -230,9 +254,10 @@ FabWorld parseFabWorld(const std::string& text, const std::filesystem::path& pat
   for (std::size_t i = 0; i < objects.size(); ++i) parseObject(objects[i], i, file, world);
   if (top.has("render")) {
     JsonFields r(top.at("render"), file + ": render");
-    r.allowOnly({"dither", "support"});
+    r.allowOnly({"dither", "support", "tiles"});
     world.render.dither = r.string("dither", world.render.dither);
     world.render.support = r.boolean("support", world.render.support);
+    if (r.has("tiles")) world.render.tiles = parseTileDither(JsonFields(r.at("tiles"), r.where() + ".tiles"), base);
   }
   world.validate();
   return world;
@@ -288,6 +313,13 @@ nlohmann::json toJson(const FabWorld& world, const std::filesystem::path& relati
     j["objects"].push_back(obj);
   }
   j["render"] = {{"dither", world.render.dither}, {"support", world.render.support}};
+  if (const auto& t = world.render.tiles) {
+    nlohmann::json tiles = {{"library", rel(t->library)}, {"soft", t->softMaterialId}, {"hard", t->hardMaterialId},
+                            {"diffusion", t->diffusion}};
+    if (t->loadAxis) tiles["load_axis"] = std::string(1, char('x' + *t->loadAxis));
+    if (t->level) tiles["level"] = *t->level;
+    j["render"]["tiles"] = tiles;
+  }
   return j;
 }
 

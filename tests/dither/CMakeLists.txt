@@ -5,4 +5,5 @@ openfab_add_gtest(test_dither SOURCES
   layer_wavefront_test.cpp
   blue_noise_test.cpp
   dither_quality_test.cpp
+  tile_ditherer_test.cpp
   LIBS openfab_dither)

@@ -25,9 +25,9 @@ TEST(ThresholdDitherer, TakesTheLargestQuantityAndKeepsVoid) {
 
 TEST(MakeDitherer, KnowsEveryMethodByName) {
   for (const char* name : {"threshold", "floyd-steinberg", "error-diffusion-3d", "blue-noise"})
-    EXPECT_EQ(makeDitherer(name)->name(), name);
+    EXPECT_EQ(makeDitherer(name, world::FabWorld{})->name(), name);
   try {
-    makeDitherer("jarvis");
+    makeDitherer("jarvis", world::FabWorld{});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("known: threshold, floyd-steinberg"), std::string::npos);
@@ -39,7 +39,7 @@ TEST(MakeDitherer, KnowsEveryMethodByName) {
 TEST(Ditherers, NeverInventMaterialsOrFillVoid) {
   testing::TestPrint print = testing::gradedBall(20);
   for (const char* name : {"threshold", "floyd-steinberg", "error-diffusion-3d", "blue-noise"}) {
-    auto d = makeDitherer(name);
+    auto d = makeDitherer(name, world::FabWorld{});
     const auto slots = testing::ditherPrint(*d, print, 3);
     for (int z = 0; z < print.nz; ++z)
       for (int y = 0; y < print.ny; ++y)

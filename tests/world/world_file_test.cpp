@@ -29,7 +29,7 @@ TEST(WorldFile, EverySampleLoads) {
     EXPECT_FALSE(w.objects.empty());
     ++samples;
   }
-  EXPECT_GE(samples, 17);
+  EXPECT_GE(samples, 18);
 }
 
 TEST(WorldFile, SyntaxErrorNamesLineAndColumn) {
@@ -100,6 +100,54 @@ TEST(WorldFile, CodeBuiltWorldGetsTheSameValidation) {
   w.addMaterial(1, "a", {1, 2, 3});
   w.addMaterial(1, "b", {1, 2, 3});
   EXPECT_THROW(w.validate(), InputError);
+}
+
+}  // namespace
+}  // namespace openfab
+
+namespace openfab {
+namespace {
+
+std::string tileRender(const std::string& tiles) {
+  return R"("shapes": [{"name": "s", "file": "meshes/cube.obj"}],
+            "objects": [{"name": "o", "shape": "s", "material": 1}],
+            "render": {"dither": "tiles", "tiles": )" + tiles + "}";
+}
+
+TEST(WorldFile, TileDitherSettingsRoundTrip) {
+  auto w = parse(tileRender(R"({"library": "tiles/paper-3x3.json", "soft": 1, "hard": 7,
+                                "diffusion": "tensile-along-load", "load_axis": "y", "level": 0})"));
+  ASSERT_TRUE(w.render.tiles);
+  EXPECT_EQ(w.render.tiles->library, std::filesystem::path(kSamples) / "tiles/paper-3x3.json");
+  EXPECT_EQ(w.render.tiles->hardMaterialId, 7);
+  EXPECT_EQ(w.render.tiles->loadAxis, 1);
+  EXPECT_EQ(w.render.tiles->level, 0);
+  const auto again = world::parseFabWorld(world::toJson(w, kSamples).dump(), kSamples + "/again.fab");
+  ASSERT_TRUE(again.render.tiles);
+  EXPECT_EQ(again.render.tiles->library, w.render.tiles->library);
+  EXPECT_EQ(again.render.tiles->diffusion, "tensile-along-load");
+  EXPECT_EQ(again.render.tiles->loadAxis, 1);
+}
+
+TEST(WorldFile, BadTileDitherSettingsNameTheField) {
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"library": "tiles/none.json", "soft": 1, "hard": 7})", "field 'library': file not found"},
+      {R"({"library": "tiles/paper-3x3.json", "soft": 1, "hard": 7, "diffusion": "jarvis"})", "field 'diffusion'"},
+      {R"({"library": "tiles/paper-3x3.json", "soft": 1, "hard": 7, "diffusion": "tensile-along-load"})",
+       "field 'load_axis'"},
+      {R"({"library": "tiles/paper-3x3.json", "soft": 1, "hard": 3})", "field 'hard': unknown material id 3"},
+      {R"({"library": "tiles/paper-3x3.json", "soft": 1, "hard": 1})", "same material"},
+      {R"({"library": "tiles/paper-3x3.json", "soft": 1, "hard": 7, "levels": 1})", "levels"}};
+  for (const auto& [tiles, message] : cases) {
+    SCOPED_TRACE(tiles);
+    try {
+      parse(tileRender(tiles));
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("render.tiles"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,100 @@
+// The paper's test case 1 printed by the engine: the tile-dithered bar
+// sample is voxelized, graded and dithered like any print, then pulled by
+// the FEA next to its continuous design and the 1x1 threshold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/engine/render.h"
+#include "core/fea/tensile_test.h"
+#include "core/material/property_field_json.h"
+#include "core/material/standard_stages.h"
+#include "core/tiles/tile_dither.h"
+#include "core/tiles/tile_library.h"
+#include "core/world/world_file.h"
+#include "tests/support/test_worlds.h"
+
+namespace openfab::tiles {
+namespace {
+
+const std::string kSamples = OPENFAB_SAMPLES;
+constexpr double kSoft = 7.79e5, kHard = 2.31e8;
+
+struct Bar {
+  world::FabWorld world = world::loadFabWorld(kSamples + "/graded-bar-tiles.fab");
+  testing::MemorySink sink;
+
+  // Element moduli of the dithered bar, x fastest, layer slowest.
+  std::vector<double> render(const std::string& dither) {
+    sink = {};
+    engine::RenderOptions options;
+    options.dither = dither;
+    options.stages = material::makeStandardStage;
+    engine::render(world, options, sink);
+    std::vector<double> modulus;
+    for (const auto& [layer, slots] : sink.layers())
+      for (auto s : slots) modulus.push_back(s == 1 ? kSoft : s == 2 ? kHard : 0);
+    return modulus;
+  }
+  // The designed moduli at the element centres.
+  std::vector<double> continuous() const {
+    const material::PropertyField field = material::fromJson(world.objects[0].graded->field, "bar");
+    const auto& info = sink.info();
+    std::vector<double> modulus;
+    for (int z = 0; z < info.layerCount; ++z)
+      for (int y = 0; y < info.height; ++y)
+        for (int x = 0; x < info.width; ++x)
+          modulus.push_back(field.value({(info.originVoxel[0] + x + 0.5) * 0.5, (info.originVoxel[1] + y + 0.5) * 0.5,
+                                         (z + 0.5) * 0.5}));
+    return modulus;
+  }
+};
+
+// Elongation (m) under 1 N along y, the soft end (low y) clamped.
+double pull(const std::vector<double>& modulus) {
+  fea::ElasticGrid grid(12, 100, 4, 0.5e-3);
+  grid.poisson = 0.45;
+  grid.modulus = modulus;
+  fea::TensileSetup setup;
+  setup.axis = 1;
+  setup.support = fea::Support::Clamped;
+  return fea::runTensileTest(grid, setup).elongation;
+}
+
+TEST(TilePrint, TheTensileBarSampleIsDitheredByItsTileLibrary) {
+  Bar bar;
+  const std::vector<double> tiles = bar.render("tiles");
+  ASSERT_EQ(bar.sink.info().width, 12);
+  ASSERT_EQ(bar.sink.info().height, 100);
+  ASSERT_EQ(bar.sink.info().layerCount, 4);
+  // The engine's slab-by-slab result is the element grid's.
+  const TileLibrary library = TileLibrary::load(kSamples + "/tiles/paper-3x3.json");
+  const ModulusGrid design{12, 100, 4, bar.continuous()};
+  const std::vector<std::uint8_t> expected = ditherTiles(design, library.top(), TileDiffusion::Tensile);
+  for (std::size_t e = 0; e < tiles.size(); ++e) ASSERT_EQ(tiles[e], expected[e] == 2 ? kHard : kSoft) << e;
+}
+
+TEST(TilePrint, TilesStretchLikeTheDesignAndVoxelDitheringDoesNot) {
+  Bar bar;
+  bar.render("tiles");  // fixes the print's extent for continuous()
+  const double target = pull(bar.continuous());
+  auto error = [&](const std::string& dither) { return std::abs(pull(bar.render(dither)) - target) / target; };
+  const double tiles = error("tiles");
+  EXPECT_LT(tiles, 0.3);
+  // Voxel error diffusion keeps the volume fraction, not the stiffness: its
+  // soft voxels form compliant paths (measured: 6x the design's elongation).
+  EXPECT_GT(error("floyd-steinberg"), 10 * tiles);
+  EXPECT_GT(error("threshold"), 10.0);  // a soft half in series with a hard one
+}
+
+TEST(TilePrint, TheSampleLibrariesAreWhatTheBuildMakes) {
+  LibraryOptions three;
+  three.side = 3;
+  EXPECT_EQ(buildLibrary(three).toJson(), TileLibrary::load(kSamples + "/tiles/paper-3x3.json").toJson());
+  LibraryOptions twoLevels;
+  twoLevels.levels = 1;
+  EXPECT_EQ(buildLibrary(twoLevels).toJson(), TileLibrary::load(kSamples + "/tiles/paper-2x2-level1.json").toJson());
+}
+
+}  // namespace
+}  // namespace openfab::tiles
