@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/engine/render.h"
 #include "core/fea/tensile_test.h"
@@ -85,6 +88,41 @@ TEST(TilePrint, TilesStretchLikeTheDesignAndVoxelDitheringDoesNot) {
   // soft voxels form compliant paths (measured: 6x the design's elongation).
   EXPECT_GT(error("floyd-steinberg"), 10 * tiles);
   EXPECT_GT(error("threshold"), 10.0);  // a soft half in series with a hard one
+}
+
+TEST(TilePrint, ThreeDimensionalTilesAreTheSameAtAnySlabSplit) {
+  // The bar made 20 layers tall, with 2x2x2 tiles: the engine must end
+  // slabs at even layers whatever its plan (the first slab's height follows
+  // the thread count), and the tensile error must pass between slabs.
+  Bar bar;
+  bar.world.objects[0].transform = glm::scale(glm::translate(glm::dmat4(1), {47, 25, 0}), glm::dvec3(6, 50, 10));
+  LibraryOptions options;
+  options.dimension = 3;
+  const auto file = std::filesystem::temp_directory_path() / "openfab-tile-print-3d.json";
+  const TileLibrary library = buildLibrary(options);
+  library.save(file);
+  bar.world.render.tiles->library = file;
+  std::vector<double> first;
+  for (int threads : {1, 3, 5}) {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    engine::RenderOptions o;
+    o.dither = "tiles";
+    o.threads = threads;
+    o.stages = material::makeStandardStage;
+    bar.sink = {};
+    engine::render(bar.world, o, bar.sink);
+    ASSERT_EQ(bar.sink.info().layerCount, 20);
+    std::vector<double> modulus;
+    for (const auto& [layer, slots] : bar.sink.layers())
+      for (auto s : slots) modulus.push_back(s == 2 ? kHard : kSoft);
+    if (first.empty()) {
+      first = modulus;
+      const ModulusGrid design{12, 100, 20, bar.continuous()};
+      const std::vector<std::uint8_t> expected = ditherTiles(design, library.top(), TileDiffusion::Tensile);
+      for (std::size_t e = 0; e < modulus.size(); ++e) ASSERT_EQ(modulus[e], expected[e] == 2 ? kHard : kSoft) << e;
+    }
+    EXPECT_EQ(modulus, first);
+  }
 }
 
 TEST(TilePrint, TheSampleLibrariesAreWhatTheBuildMakes) {
