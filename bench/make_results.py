@@ -92,6 +92,13 @@ if dither:
             lines.append(f"| {m['method']} | {m['voxels_per_second'] / 1e6:.1f} | "
                          f"{m['voxels_per_second_1_thread'] / 1e6:.1f} | {m['ditherer_bytes_for_slab'] / 1e6:.1f} |")
         lines.append("")
+    fea = dither.get("fea")
+    if fea:
+        a = fea["after"]
+        lines += [f"FEA (matrix-free, block-Jacobi CG): the 4,800-element bar in {a['fea_bar_4800']['seconds']:.2f} s "
+                  f"({a['fea_bar_4800']['iterations']} iterations), the 100k-element part in "
+                  f"{a['fea_part_100k']['seconds']:.1f} s ({a['fea_part_100k']['iterations']} iterations); "
+                  f"before: {fea['before']['fea_bar_4800_seconds']:.2f} s and {fea['before']['fea_part_100k_seconds']:.1f} s.", ""]
 out = os.path.join(root, "RESULTS.md")
 open(out, "w").write("\n".join(lines))
 print(open(out).read())

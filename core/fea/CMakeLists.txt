@@ -7,3 +7,7 @@ add_library(openfab_fea STATIC
   tensile_test.cpp)
 openfab_target_defaults(openfab_fea)
 target_link_libraries(openfab_fea PUBLIC openfab_common TBB::tbb)
+# The element product is nearly all of a solve's time; GCC vectorizes it
+# only at -O3 (twice as fast as -O2, measured in bench/dither). Plain
+# x86-64 code, so packages still run on any CPU.
+set_source_files_properties(elastic_operator.cpp PROPERTIES COMPILE_OPTIONS "-O3")

@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace openfab::fea {
@@ -37,28 +38,42 @@ void ElasticOperator::forElementsAround(int i, int j, int k, Visit&& visit) cons
 }
 
 void ElasticOperator::apply(std::span<const double> u, std::span<double> y) const {
-  const int nx = grid_.nx, ny = grid_.ny;
-  tbb::parallel_for(tbb::blocked_range<int>(0, grid_.nz + 1), [&](const tbb::blocked_range<int>& r) {
-    for (int k = r.begin(); k != r.end(); ++k)
-      for (int j = 0; j <= ny; ++j)
-        for (int i = 0; i <= nx; ++i) {
-          double acc[3] = {0, 0, 0};
-          forElementsAround(i, j, k, [&](int ei, int ej, int ek, int l, double E) {
-            for (int m = 0; m < 8; ++m) {
-              const std::size_t nm = grid_.node(ei + (m & 1), ej + ((m >> 1) & 1), ek + (m >> 2));
-              const double* um = &u[3 * nm];
-              for (int r3 = 0; r3 < 3; ++r3) {
-                const double* row = &unitK_[(3 * l + r3) * 24 + 3 * m];
-                acc[r3] += E * (row[0] * um[0] + row[1] * um[1] + row[2] * um[2]);
-              }
-            }
-          });
-          double* out = &y[3 * grid_.node(i, j, k)];
-          out[0] = acc[0];
-          out[1] = acc[1];
-          out[2] = acc[2];
+  const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, y.size(), 1 << 14),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      std::fill(y.begin() + r.begin(), y.begin() + r.end(), 0.0);
+                    });
+  // Dof offsets of an element's 8 corners from its first corner's.
+  std::size_t corner[8];
+  for (int m = 0; m < 8; ++m) corner[m] = 3 * (grid_.node(m & 1, (m >> 1) & 1, m >> 2) - grid_.node(0, 0, 0));
+  // Eight passes, one per parity class of (i, j, k): elements of a class
+  // share no node, so each pass scatters without races, and every node
+  // receives its elements in class order, whatever the thread count.
+  for (int parity = 0; parity < 8; ++parity) {
+    const int px = parity & 1, py = (parity >> 1) & 1, pz = parity >> 2;
+    const int layers = (nz - pz + 1) / 2;
+    tbb::parallel_for(0, layers, [&](int layer) {
+      const int ek = pz + 2 * layer;
+      for (int ej = py; ej < ny; ej += 2)
+        for (int ei = px; ei < nx; ei += 2) {
+          const double E = grid_.modulus[grid_.element(ei, ej, ek)];
+          if (E <= 0) continue;
+          const std::size_t base = 3 * grid_.node(ei, ej, ek);
+          double ue[24], fe[24] = {};
+          for (int m = 0; m < 8; ++m)
+            for (int c = 0; c < 3; ++c) ue[3 * m + c] = u[base + corner[m] + c];
+          // f = K u column by column (K is symmetric, so its rows are its
+          // columns): the inner loop runs over contiguous rows and
+          // vectorizes without reordering any sum.
+          for (int c = 0; c < 24; ++c) {
+            const double* column = &unitK_[c * 24];
+            for (int r = 0; r < 24; ++r) fe[r] += column[r] * ue[c];
+          }
+          for (int m = 0; m < 8; ++m)
+            for (int c = 0; c < 3; ++c) y[base + corner[m] + c] += E * fe[3 * m + c];
         }
-  });
+    });
+  }
 }
 
 std::vector<double> ElasticOperator::inverseBlockDiagonal() const {

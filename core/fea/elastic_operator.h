@@ -1,11 +1,13 @@
 #pragma once
 // The global stiffness operator K of an ElasticGrid, applied matrix-free:
-// y = K u is gathered node by node from the (at most 8) elements around each
-// node. Gathering instead of scattering lets threads write disjoint nodes,
-// and each node sums its elements in a fixed order, so the result does not
-// depend on the thread count. Memory is the grid plus a few vectors, which
-// is what lets the 100k-element parts fit where an assembled matrix would
-// need ~80 non-zeros per row.
+// y = K u element by element (one dense 24x24 product with the unit
+// element matrix, scaled by the element's modulus, scattered to its 8
+// corners). Elements are visited in eight parity classes that share no
+// node, so threads never write the same node and each node sums its
+// elements in a fixed order: the result does not depend on the thread
+// count. Memory is the grid plus a few vectors, which is what lets the
+// 100k-element parts fit where an assembled matrix would need ~80
+// non-zeros per row.
 #include <span>
 #include <vector>
 

@@ -125,13 +125,26 @@ TEST(TilePrint, ThreeDimensionalTilesAreTheSameAtAnySlabSplit) {
   }
 }
 
+// The same patterns, and moduli equal up to the FEA's rounding (a change
+// in the solver's summation order moves their last digits).
+void expectSameLibrary(const TileLibrary& built, const TileLibrary& shipped) {
+  ASSERT_EQ(built.levels.size(), shipped.levels.size());
+  for (std::size_t n = 0; n < built.levels.size(); ++n) {
+    ASSERT_EQ(built.levels[n].size(), shipped.levels[n].size()) << "level " << n;
+    for (std::size_t i = 0; i < built.levels[n].size(); ++i) {
+      EXPECT_EQ(built.levels[n][i].cells, shipped.levels[n][i].cells) << "level " << n << " pattern " << i;
+      EXPECT_NEAR(built.levels[n][i].modulus, shipped.levels[n][i].modulus, 1e-8 * shipped.levels[n][i].modulus);
+    }
+  }
+}
+
 TEST(TilePrint, TheSampleLibrariesAreWhatTheBuildMakes) {
   LibraryOptions three;
   three.side = 3;
-  EXPECT_EQ(buildLibrary(three).toJson(), TileLibrary::load(kSamples + "/tiles/paper-3x3.json").toJson());
+  expectSameLibrary(buildLibrary(three), TileLibrary::load(kSamples + "/tiles/paper-3x3.json"));
   LibraryOptions twoLevels;
   twoLevels.levels = 1;
-  EXPECT_EQ(buildLibrary(twoLevels).toJson(), TileLibrary::load(kSamples + "/tiles/paper-2x2-level1.json").toJson());
+  expectSameLibrary(buildLibrary(twoLevels), TileLibrary::load(kSamples + "/tiles/paper-2x2-level1.json"));
 }
 
 }  // namespace
