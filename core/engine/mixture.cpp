@@ -6,17 +6,14 @@
 namespace openfab::engine {
 
 MixtureGrid::MixtureGrid(std::size_t voxelCount, int capacity)
-    : capacity_(capacity),
-      count_(voxelCount, 0),
-      slots_(voxelCount * capacity, 0),
-      quantities_(voxelCount * capacity, 0.0f) {
+    : capacity_(capacity), count_(voxelCount, 0), slots_(voxelCount * capacity), quantities_(voxelCount * capacity) {
   assert(capacity >= 1 && capacity <= kMaxMaterialsPerVoxel);
 }
 
 void MixtureGrid::resize(std::size_t voxelCount) {
   count_.resize(voxelCount, 0);
-  slots_.resize(voxelCount * capacity_, 0);
-  quantities_.resize(voxelCount * capacity_, 0.0f);
+  slots_.resize(voxelCount * capacity_);
+  quantities_.resize(voxelCount * capacity_);
 }
 
 void MixtureGrid::clear(std::size_t begin, std::size_t end) { std::fill(count_.begin() + begin, count_.begin() + end, 0); }

@@ -13,6 +13,8 @@
 #include <span>
 #include <vector>
 
+#include "core/common/uninitialized_allocator.h"
+
 namespace openfab::engine {
 
 inline constexpr int kMaxMaterialsPerVoxel = 16;
@@ -52,8 +54,11 @@ class MixtureGrid {
  private:
   int capacity_ = 0;
   std::vector<std::uint8_t> count_;
-  std::vector<MaterialSlot> slots_;
-  std::vector<float> quantities_;
+  // Entries beyond a voxel's count are never read, so they are left
+  // uninitialized: a grid for a whole slice costs no fill, and only the
+  // pages of voxels that are set are ever touched.
+  std::vector<MaterialSlot, UninitializedAllocator<MaterialSlot>> slots_;
+  std::vector<float, UninitializedAllocator<float>> quantities_;
 };
 
 }  // namespace openfab::engine

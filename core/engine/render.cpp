@@ -186,8 +186,10 @@ class Renderer {
       stats.voxelsProcessed += std::int64_t(layerVoxels) * height;
       if (options_.progress) options_.progress({done, total, stats.voxelsProcessed, seconds(start)});
     }
-    quality_.finish();
-    stats.ditherQuality = quality_.toJson();
+    if (options_.qualityReport) {
+      quality_.finish();
+      stats.ditherQuality = quality_.toJson();
+    }
     stats.wallSeconds = seconds(start);
     for (const LayerScratch& s : scratch_) stats.openRows += s.openRows;
     for (const auto& o : objects_)
@@ -288,13 +290,14 @@ class Renderer {
     for (std::size_t k = 0; k < working.size(); ++k) {
       std::vector<VoxelSpan> batch;
       for (int z = 0; z < slab_.layers; ++z) batch.insert(batch.end(), spans[z][k].begin(), spans[z][k].end());
-      if (!batch.empty()) working[k].object->stage->evaluate({slab_, batch}, mixtures_);
+      if (!batch.empty()) working[k].object->stage->evaluate({slab_, batch, options_.cancel}, mixtures_);
     }
+    if (options_.cancel) options_.cancel->throwIfCancelled();
     trackCacheBytes(working);
     const dither::SlabShape shape{slab_.columns, slab_.rows, slab_.layers, slab_.firstLayer};
     const std::span<std::uint8_t> slots(slots_.data(), layerVoxels * slab_.layers);
     ditherer_->ditherSlab(mixtures_, shape, slots);
-    quality_.addSlab(mixtures_, shape, slots);
+    if (options_.qualityReport) quality_.addSlab(mixtures_, shape, slots);
     if (support_)
       tbb::parallel_for(0, slab_.layers, [&](int z) {
         support_->fillLayer(slab_.firstLayer + z, std::span<std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels),

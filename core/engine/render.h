@@ -43,6 +43,9 @@ struct RenderOptions {
   const CancelToken* cancel = nullptr;
   std::function<void(const Progress&)> progress;
   StageFactory stages = makeConstantStage;
+  // The dither quality report (RenderStats::ditherQuality); a slice
+  // preview, which shows no report, skips its cost.
+  bool qualityReport = true;
   std::string jobName = "slice";
 };
 

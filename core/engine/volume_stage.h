@@ -5,6 +5,7 @@
 #include <span>
 #include <string>
 
+#include "core/common/cancel.h"
 #include "core/engine/mixture.h"
 #include "core/engine/slab.h"
 #include "core/tessellate/surface_phase.h"
@@ -14,6 +15,10 @@ namespace openfab::engine {
 struct VolumeBatch {
   const SlabInfo& slab;
   std::span<const VoxelSpan> spans;  // voxels owned by this object
+  // A stage that works in several steps (kernel dispatches) checks this
+  // between them, so that a cancel (the Studio moving on) waits for one
+  // step, not the whole slab.
+  const CancelToken* cancel = nullptr;
 };
 
 class VolumeStage {

@@ -42,6 +42,12 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
   const std::size_t capacity = kernel_->capacity();
   std::vector<Piece> pieces;
   std::size_t inChunk = 0;
+  auto flush = [&] {
+    if (batch.cancel) batch.cancel->throwIfCancelled();
+    runChunk(batch, pieces, inChunk, out);
+    pieces.clear();
+    inChunk = 0;
+  };
   for (std::size_t s = 0; s < batch.spans.size(); ++s) {
     const engine::VoxelSpan& span = batch.spans[s];
     for (std::int32_t x = span.x0; x < span.x1;) {
@@ -49,14 +55,10 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
       pieces.push_back({s, x, x + n, inChunk});
       inChunk += n;
       x += n;
-      if (inChunk == capacity) {
-        runChunk(batch, pieces, inChunk, out);
-        pieces.clear();
-        inChunk = 0;
-      }
+      if (inChunk == capacity) flush();
     }
   }
-  if (inChunk > 0) runChunk(batch, pieces, inChunk, out);
+  if (inChunk > 0) flush();
 }
 
 void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piece& piece) {

@@ -81,6 +81,27 @@ TEST(FabletStage, MarbleMixturesMatchTheCppReference) {
   EXPECT_EQ(mixtures.size(slab.index(0, 1, 5)), 0);
 }
 
+TEST(FabletStage, ACancelStopsBeforeTheNextDispatch) {
+  // Several dispatches of 1000 voxels: a cancelled batch runs none of them,
+  // so the Studio's moving on waits for one dispatch at most.
+  const world::FabWorld w = marbleWorld(kMarble);
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  engine::SlabInfo slab;
+  slab.columns = 40, slab.rows = 30, slab.layers = 2;
+  slab.frame = engine::frameOf(w.printer);
+  std::vector<engine::VoxelSpan> spans;
+  for (int z = 0; z < slab.layers; ++z)
+    for (int y = 0; y < slab.rows; ++y) spans.push_back({z, y, 0, slab.columns});
+  engine::MixtureGrid mixtures(slab.voxelCount(), 2);
+  CancelToken cancel;
+  cancel.cancel();
+  EXPECT_THROW(stage->evaluate({slab, spans, &cancel}, mixtures), CancelledError);
+  for (std::size_t v = 0; v < slab.voxelCount(); ++v) ASSERT_EQ(mixtures.size(v), 0);
+  CancelToken idle;
+  stage->evaluate({slab, spans, &idle}, mixtures);
+  EXPECT_EQ(mixtures.size(0), 2);
+}
+
 TEST(FabletStage, RendersThroughTheEngineIdenticallyOnOneAndTwoThreads) {
   const world::FabWorld w = marbleWorld(kMarble);
   const auto one = test::render(w, 1, "floyd-steinberg");

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <tbb/parallel_for.h>
+
 namespace openfab::ui {
 namespace {
 
@@ -39,13 +41,15 @@ void MixtureRecorder::record(const engine::VolumeBatch& batch, const engine::Mix
     columns_ = slab.columns;
     layerMixtures_ = engine::MixtureGrid(std::size_t(slab.columns) * slab.rows, capacity_);
   }
-  for (const engine::VoxelSpan& span : batch.spans) {
-    if (slab.firstLayer + span.layer != layer_) continue;
+  // Spans cover disjoint voxels, so they are copied in parallel.
+  tbb::parallel_for(std::size_t(0), batch.spans.size(), [&](std::size_t i) {
+    const engine::VoxelSpan& span = batch.spans[i];
+    if (slab.firstLayer + span.layer != layer_) return;
     for (std::int32_t x = span.x0; x < span.x1; ++x) {
       const std::size_t v = slab.index(span.layer, span.row, x);
       layerMixtures_.set(std::size_t(span.row) * columns_ + x, grid.materials(v), grid.quantities(v));
     }
-  }
+  });
 }
 
 }  // namespace openfab::ui

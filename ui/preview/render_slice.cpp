@@ -27,6 +27,7 @@ SliceResult renderSlice(const world::FabWorld& world, int layer, const engine::S
   options.cancel = &cancel;
   options.stages = recorder.wrap(stages);
   options.jobName = "preview";
+  options.qualityReport = false;
   SliceCaptureSink sink(result);
   engine::render(world, options, sink);
   result.mixtures = recorder.take();
