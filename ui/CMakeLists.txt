@@ -26,6 +26,7 @@ add_library(openfab_ui STATIC
   preview/slice_images.cpp
   preview/voxel_readout.cpp
   window/world_document.cpp
+  window/declared_uniforms.cpp
   window/world_panel.cpp
   window/export_job.cpp
   window/system_status.cpp

@@ -3,13 +3,14 @@
 // run in the OpenFL fablet runtime, on lavapipe without a GPU), and export
 // from the UI. Screenshots of the window go to test-artifacts/.
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QLabel>
-#include <QLineEdit>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -85,13 +86,22 @@ QString statusText(MainWindow& window) {
   return texts.join(" | ");
 }
 
-// Gives a name-valued uniform in the World panel a new value, as typing it
-// and pressing Enter does.
-void setNameUniform(MainWindow& window, const QString& uniform, const QString& value) {
-  auto* edit = qobject_cast<QLineEdit*>(window.worldPanel()->editor("uniform:" + uniform));
-  QVERIFY(edit);
-  edit->setText(value);
-  Q_EMIT edit->editingFinished();
+// Picks a material (or texture) for a uniform in the World panel, as
+// choosing it from the list does.
+void pickUniform(MainWindow& window, const QString& uniform, const QString& value) {
+  auto* box = qobject_cast<QComboBox*>(window.worldPanel()->editor("uniform:" + uniform));
+  QVERIFY(box);
+  const int i = box->findText(value);
+  QVERIFY(i >= 0);
+  box->setCurrentIndex(i);
+  Q_EMIT box->activated(i);
+}
+
+// Clicks a button of the World panel's object editors.
+void clickPanelButton(MainWindow& window, const QString& name) {
+  QPushButton* button = nullptr;
+  QVERIFY(QTest::qWaitFor([&] { return (button = qobject_cast<QPushButton*>(window.worldPanel()->editor(name))); }, 5000));
+  QTest::mouseClick(button, Qt::LeftButton);
 }
 
 }  // namespace
@@ -213,7 +223,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(window.document().world().objects[0].fablet->uniforms.at("scale").get<double>(), 0.2);
     saveScreenshot(window, "studio_uniform_edit");
 
-    setNameUniform(window, "light", "red");
+    pickUniform(window, "light", "red");
     const auto afterLight = nextSlice(window, afterScale);
     QVERIFY(afterLight != afterScale);
     QCOMPARE(countSlot(*afterLight, light), 0);
@@ -282,7 +292,10 @@ class MainWindowTest : public QObject {
     const QImage goodPixels = window.sliceView()->grabFramebuffer();
     QSignalSpy failed(window.preview(), &ui::SlicePreview::renderFailed);
 
-    setNameUniform(window, "light", "unobtainium");
+    window.worldPanel()->selectObject(0);
+    // A name the printer lacks can only come from the file (the panel
+    // offers the printer's materials).
+    window.document().setUniform(0, "light", "unobtainium");
     QVERIFY(failed.wait(kSliceTimeoutMs));
     QVERIFY2(problems.runtimeProblem().contains("'unobtainium' is not a material of the printer"),
              qPrintable(problems.runtimeProblem()));
@@ -292,7 +305,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(differingPixels(goodPixels, window.sliceView()->grabFramebuffer()), 0);
     saveScreenshot(window, "studio_runtime_error");
 
-    setNameUniform(window, "light", "light");
+    pickUniform(window, "light", "light");
     const auto fixed = nextSlice(window, good);
     QVERIFY(fixed != good);
     QVERIFY(problems.runtimeProblem().isEmpty());
@@ -307,10 +320,26 @@ class MainWindowTest : public QObject {
     QVERIFY2(problems.runtimeProblem().contains("uniform 'extra'"), qPrintable(problems.runtimeProblem()));
     QCOMPARE(window.shownSlice(), fixed);
 
-    editor.editor()->undo();
-    const auto rebound = nextSlice(window, fixed);
-    QVERIFY(rebound != fixed);
+    // The panel lists the new declaration, unset; setting it from there
+    // binds again.
+    QVERIFY(QTest::qWaitFor([&] { return window.worldPanel()->editor("uniform:extra[0]") != nullptr; }, 5000));
+    saveScreenshot(window, "studio_unset_uniform");
+    clickPanelButton(window, "set:extra");
+    const auto bound = nextSlice(window, fixed);
+    QVERIFY(bound != fixed);
     QVERIFY(problems.runtimeProblem().isEmpty());
+    QCOMPARE(window.document().world().objects[0].fablet->uniforms.at("extra").get<double>(), 0.0);
+
+    // Undoing the declaration leaves a value the fablet no longer declares:
+    // binding rejects it, and the panel offers to remove it.
+    editor.editor()->undo();
+    QVERIFY(failed.wait(kSliceTimeoutMs));
+    QVERIFY2(problems.runtimeProblem().contains("extra"), qPrintable(problems.runtimeProblem()));
+    clickPanelButton(window, "remove:extra");
+    const auto rebound = nextSlice(window, bound);
+    QVERIFY(rebound != bound);
+    QVERIFY(problems.runtimeProblem().isEmpty());
+    QVERIFY(rebound->slots == fixed->slots);
   }
 
   // One-click export with a printer profile, from the UI: progress, then

@@ -14,6 +14,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "core/common/memory.h"
+#include "core/openfl/compiler.h"
 #include "ui/editor/fablet_editor.h"
 #include "ui/editor/problems_list.h"
 #include "ui/preview/slice_images.h"
@@ -59,6 +60,7 @@ MainWindow::MainWindow(const std::string& computeDevice, QWidget* parent)
 
   connect(fabletEditor_, &FabletEditor::buildSucceeded, this, [this](const auto& build) {
     builds_[std::filesystem::path(build->path)] = build;
+    worldPanel_->setFabletInterface(std::filesystem::path(build->path), build->compiled->reflection);
     refreshPreview();
   });
   connect(fabletEditor_, &FabletEditor::buildFailed, this, [this](int errors) {

@@ -71,6 +71,13 @@ void WorldDocument::setUniform(int index, const std::string& name, const nlohman
   edited();
 }
 
+void WorldDocument::removeUniform(int index, const std::string& name) {
+  world::Object& o = object(index);
+  if (!o.fablet || !o.fablet->uniforms.contains(name)) return;
+  o.fablet->uniforms.erase(name);
+  edited();
+}
+
 QString WorldDocument::fabletSource(const std::filesystem::path& fablet) const {
   if (auto it = fabletEdits_.find(fablet); it != fabletEdits_.end()) return it->second;
   QFile file(QString::fromStdString(fablet.string()));

@@ -42,6 +42,8 @@ class WorldDocument : public QObject {
   void setObjectTranslation(int object, const glm::dvec3& translationMm);
   void setObjectMaterial(int object, int materialId);
   void setUniform(int object, const std::string& name, const nlohmann::json& value);
+  // Drops a value the fablet does not declare (binding would reject it).
+  void removeUniform(int object, const std::string& name);
 
   // Fablet sources, by file: the edited text, or the file's on first use.
   QString fabletSource(const std::filesystem::path& fablet) const;

@@ -9,13 +9,17 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPixmap>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <cmath>
 #include <set>
 
 #include "core/common/error.h"
+#include "core/openfl/compiler.h"
+#include "ui/editor/fablet_compiler.h"
 #include "ui/window/world_document.h"
 
 namespace openfab::ui {
@@ -73,10 +77,19 @@ WorldPanel::WorldPanel(WorldDocument& document, QWidget* parent)
   });
   connect(&document_, &WorldDocument::worldReplaced, this, [this] {
     selected_ = -1;
+    interfaces_.clear();
     rebuildTree();
     rebuildObjectEditors();
   });
-  connect(&document_, &WorldDocument::worldChanged, this, &WorldPanel::refreshTreeTexts);
+  connect(&document_, &WorldDocument::worldChanged, this, [this] {
+    refreshTreeTexts();
+    // A uniform set or removed changes which editors the object has. Later,
+    // not now: the edit may come from one of the editors being replaced.
+    if (uniformKeys() != shownKeys_)
+      QMetaObject::invokeMethod(this, [this] {
+        if (uniformKeys() != shownKeys_) rebuildObjectEditors();
+      }, Qt::QueuedConnection);
+  });
   rebuildObjectEditors();
 }
 
@@ -150,8 +163,17 @@ QWidget* WorldPanel::editor(const QString& name) const {
   return objectBox_->findChild<QWidget*>(name);
 }
 
+std::vector<std::string> WorldPanel::uniformKeys() const {
+  std::vector<std::string> keys;
+  const auto& objects = document_.world().objects;
+  if (selected_ >= 0 && selected_ < int(objects.size()) && objects[selected_].fablet)
+    for (const auto& [name, value] : objects[selected_].fablet->uniforms.items()) keys.push_back(name);
+  return keys;
+}
+
 void WorldPanel::rebuildObjectEditors() {
   while (form_->rowCount() > 0) form_->removeRow(0);
+  shownKeys_ = uniformKeys();
   const auto& objects = document_.world().objects;
   if (selected_ < 0 || selected_ >= int(objects.size())) {
     objectBox_->setTitle(tr("Object"));
@@ -203,51 +225,119 @@ void WorldPanel::rebuildObjectEditors() {
   }
 }
 
+const std::optional<std::vector<DeclaredUniform>>& WorldPanel::interfaceOf(const std::filesystem::path& fablet) {
+  if (auto it = interfaces_.find(fablet); it != interfaces_.end()) return it->second;
+  std::optional<std::vector<DeclaredUniform>> declared;
+  try {
+    const CompileOutcome outcome = OpenflCompiler().compile(fablet.string(), document_.fabletSource(fablet).toStdString());
+    if (outcome.build) declared = declaredUniforms(outcome.build->compiled->reflection);
+  } catch (const InputError&) {
+    // An unreadable fablet: the world's values stand in.
+  }
+  return interfaces_[fablet] = declared;
+}
+
+void WorldPanel::setFabletInterface(const std::filesystem::path& fablet, const nlohmann::json& reflection) {
+  std::vector<DeclaredUniform> declared = declaredUniforms(reflection);
+  auto& known = interfaces_[fablet];
+  if (known == declared) return;
+  known = std::move(declared);
+  // Rebuilding takes the focus from an editor, so only when the selected
+  // object's interface really changed.
+  const auto& objects = document_.world().objects;
+  if (selected_ >= 0 && selected_ < int(objects.size()) && objects[selected_].fablet &&
+      objects[selected_].fablet->path == fablet)
+    rebuildObjectEditors();
+}
+
 void WorldPanel::addUniformEditors(int index) {
-  const nlohmann::json& uniforms = document_.world().objects[index].fablet->uniforms;
-  for (const auto& [name, value] : uniforms.items()) {
-    const bool scalar = value.is_number();
-    const bool vector = value.is_array() && !value.empty() &&
-                        std::all_of(value.begin(), value.end(), [](const auto& v) { return v.is_number(); });
-    if (value.is_string()) {
-      // A material or texture, by name; checked when the preview binds it.
-      auto* edit = new QLineEdit(QString::fromStdString(value.get<std::string>()));
-      edit->setObjectName(QString("uniform:%1").arg(QString::fromStdString(name)));
-      connect(edit, &QLineEdit::editingFinished, this, [this, index, name, edit] {
-        document_.setUniform(index, name, edit->text().toStdString());
-      });
-      form_->addRow(QString::fromStdString(name), edit);
-      continue;
-    }
-    if (!scalar && !vector) {
-      form_->addRow(QString::fromStdString(name), new QLabel(QString::fromStdString(value.dump())));
-      continue;
-    }
+  const world::Object& o = document_.world().objects[index];
+  const nlohmann::json& values = o.fablet->uniforms;
+  const auto& declared = interfaceOf(o.fablet->path);
+  const std::vector<DeclaredUniform> uniforms = declared ? *declared : inferredUniforms(values, document_.world());
+  for (const DeclaredUniform& u : uniforms)
+    addUniformEditor(index, u, values.contains(u.name) ? &values.at(u.name) : nullptr);
+  if (!declared) return;
+  // Values the fablet does not declare: binding rejects them, so say so
+  // and offer to drop them.
+  for (const auto& [name, value] : values.items()) {
+    if (std::any_of(uniforms.begin(), uniforms.end(), [&](const auto& u) { return u.name == name; })) continue;
+    auto* remove = new QPushButton(tr("Remove"));
+    remove->setObjectName(QString("remove:%1").arg(QString::fromStdString(name)));
+    remove->setToolTip(tr("The fablet declares no uniform '%1'; the render stops until it is removed")
+                           .arg(QString::fromStdString(name)));
+    connect(remove, &QPushButton::clicked, this, [this, index, name = name] { document_.removeUniform(index, name); });
+    form_->addRow(tr("%1 (not declared)").arg(QString::fromStdString(name)), remove);
+  }
+}
+
+void WorldPanel::addUniformEditor(int index, const DeclaredUniform& u, const nlohmann::json* value) {
+  const QString name = QString::fromStdString(u.name);
+  const std::string key = u.name;
+  const world::FabWorld& w = document_.world();
+  QString label = name;
+  QWidget* editor = nullptr;
+  if (u.kind == DeclaredUniform::Kind::Material || u.kind == DeclaredUniform::Kind::Texture) {
+    auto* box = new QComboBox;
+    box->setObjectName("uniform:" + name);
+    if (u.kind == DeclaredUniform::Kind::Material)
+      for (const world::Material& m : w.printer.materials) box->addItem(swatch(m.color), QString::fromStdString(m.name));
+    else
+      for (const world::Texture& t : w.textures) box->addItem(QString::fromStdString(t.name));
+    const QString current = value && value->is_string() ? QString::fromStdString(value->get<std::string>()) : QString();
+    if (box->findText(current) < 0) box->insertItem(0, current.isEmpty() ? tr("(not set)") : tr("%1 (unknown)").arg(current));
+    box->setCurrentIndex(std::max(0, box->findText(current)));
+    connect(box, &QComboBox::activated, this, [this, index, key, box](int) {
+      if (box->currentIndex() >= 0) document_.setUniform(index, key, box->currentText().toStdString());
+    });
+    editor = box;
+  } else if (u.kind == DeclaredUniform::Kind::Number) {
     auto* row = new QWidget;
     auto* rowLayout = new QHBoxLayout(row);
     rowLayout->setContentsMargins(0, 0, 0, 0);
-    const int count = scalar ? 1 : int(value.size());
+    const nlohmann::json shown = value ? *value : u.initialValue(w);
     std::vector<QDoubleSpinBox*> boxes;
-    for (int i = 0; i < count; ++i) {
+    for (int i = 0; i < u.components; ++i) {
+      const nlohmann::json& c = u.components == 1 ? shown : shown.at(i);
       auto* box = new QDoubleSpinBox;
-      box->setObjectName(QString("uniform:%1[%2]").arg(QString::fromStdString(name)).arg(i));
-      box->setRange(-1e9, 1e9);
-      box->setDecimals(4);
-      box->setSingleStep(0.1);
+      box->setObjectName(QString("uniform:%1[%2]").arg(name).arg(i));
+      const bool integer = u.scalar != 'f';
+      box->setRange(u.scalar == 'b' || u.scalar == 'u' ? 0 : -1e9, u.scalar == 'b' ? 1 : 1e9);
+      box->setDecimals(integer ? 0 : 4);
+      box->setSingleStep(integer ? 1 : 0.1);
       box->setKeyboardTracking(false);
-      box->setValue(scalar ? value.get<double>() : value[i].get<double>());
+      box->setValue(c.is_boolean() ? double(c.get<bool>()) : c.is_number() ? c.get<double>() : 0.0);
       rowLayout->addWidget(box);
       boxes.push_back(box);
     }
+    // The value as the binder expects it: floats, integers or booleans.
+    auto current = [boxes, u] {
+      auto component = [&](QDoubleSpinBox* b) {
+        if (u.scalar == 'b') return nlohmann::json(b->value() != 0);
+        if (u.scalar == 'f') return nlohmann::json(b->value());
+        return nlohmann::json(static_cast<long long>(std::llround(b->value())));
+      };
+      if (boxes.size() == 1) return component(boxes[0]);
+      nlohmann::json v = nlohmann::json::array();
+      for (QDoubleSpinBox* b : boxes) v.push_back(component(b));
+      return v;
+    };
     for (QDoubleSpinBox* box : boxes)
-      connect(box, &QDoubleSpinBox::valueChanged, this, [this, index, name, boxes, scalar] {
-        nlohmann::json v = scalar ? nlohmann::json(boxes[0]->value()) : nlohmann::json::array();
-        if (!scalar)
-          for (QDoubleSpinBox* b : boxes) v.push_back(b->value());
-        document_.setUniform(index, name, v);
-      });
-    form_->addRow(QString::fromStdString(name), row);
+      connect(box, &QDoubleSpinBox::valueChanged, this, [this, index, key, current] { document_.setUniform(index, key, current()); });
+    if (!value) {
+      // Shown values are only a suggestion until set.
+      auto* set = new QPushButton(tr("Set"));
+      set->setObjectName("set:" + name);
+      connect(set, &QPushButton::clicked, this, [this, index, key, current] { document_.setUniform(index, key, current()); });
+      rowLayout->addWidget(set);
+    }
+    editor = row;
+  } else {
+    editor = new QLabel(value ? QString::fromStdString(value->dump()) : tr("(not set; edit the world file)"));
   }
+  editor->setToolTip(QString::fromStdString(u.type.empty() ? std::string("uniform") : u.type + " " + u.name));
+  if (!value) label = tr("%1 (not set)").arg(name);
+  form_->addRow(label, editor);
 }
 
 }  // namespace openfab::ui
