@@ -78,10 +78,18 @@ int main(int argc, char** argv) {
   std::vector<double> compileMs, sliceMs, totalMs;
   int width = 0, height = 0;
   for (int i = 0; i <= kIterations; ++i) {
-    // The edit: a different vein frequency in the fablet text and a
-    // different object position, so neither compile nor slice is cached.
+    // The edit: a different vein amplitude in the fablet's code (not a
+    // comment, which the compiler drops: the kernels must really change, so
+    // the driver compiles a new pipeline as it does for a user's edit) and
+    // a different object position, so neither compile nor slice is cached.
     std::string edited = fablet;
-    edited += "\n// edit " + std::to_string(i) + "\n";
+    const std::string vein = "0.5 + 0.5 * sin";
+    const std::size_t at = edited.find(vein);
+    if (at == std::string::npos) {
+      std::fprintf(stderr, "Marble.ofl no longer has '%s' to edit\n", vein.c_str());
+      return 1;
+    }
+    edited.replace(at, vein.size(), "0.5 + " + std::to_string(0.5 - 0.001 * i) + " * sin");
     world.objects[0].transform[3].x += 0.1;
     QElapsedTimer clock;
     clock.start();

@@ -34,6 +34,17 @@ void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, st
   count_[v] = static_cast<std::uint8_t>(n);
 }
 
+void MixtureGrid::copy(std::size_t to, const MixtureGrid& from, std::size_t v) {
+  const int n = std::min<int>(from.count_[v], capacity_);
+  // A plain loop: for a handful of entries a memmove call costs more.
+  const MaterialSlot* fromSlots = from.slots_.data() + v * from.capacity_;
+  const float* fromQuantities = from.quantities_.data() + v * from.capacity_;
+  MaterialSlot* toSlots = slots_.data() + to * capacity_;
+  float* toQuantities = quantities_.data() + to * capacity_;
+  for (int i = 0; i < n; ++i) toSlots[i] = fromSlots[i], toQuantities[i] = fromQuantities[i];
+  count_[to] = static_cast<std::uint8_t>(n);
+}
+
 void MixtureGrid::setSingle(std::size_t v, MaterialSlot material) {
   slots_[v * capacity_] = material;
   quantities_[v * capacity_] = 1.0f;

@@ -47,6 +47,9 @@ class MixtureGrid {
   // the rest are normalised to sum to 1 (the voxel is completely filled);
   // an empty result leaves the voxel void.
   void set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities);
+  // Voxel v of `from` as it is (already filtered and normalised), into
+  // voxel `to`; `from` may have a larger capacity if the voxel fits.
+  void copy(std::size_t to, const MixtureGrid& from, std::size_t v);
   // Single-material shortcuts: one voxel, or the run [begin, end).
   void setSingle(std::size_t v, MaterialSlot material);
   void fillSingle(std::size_t begin, std::size_t end, MaterialSlot material);

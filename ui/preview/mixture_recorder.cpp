@@ -47,7 +47,7 @@ void MixtureRecorder::record(const engine::VolumeBatch& batch, const engine::Mix
     if (slab.firstLayer + span.layer != layer_) return;
     for (std::int32_t x = span.x0; x < span.x1; ++x) {
       const std::size_t v = slab.index(span.layer, span.row, x);
-      layerMixtures_.set(std::size_t(span.row) * columns_ + x, grid.materials(v), grid.quantities(v));
+      layerMixtures_.copy(std::size_t(span.row) * columns_ + x, grid, v);
     }
   });
 }
