@@ -16,7 +16,7 @@ openfab_add_gtest(openfab_export_tests
     synthetic_print.cpp
     export_test_support.cpp
     export_world_test.cpp
-  LIBS openfab_export openfab_geometry OpenImageIO::OpenImageIO PkgConfig::LIBZIP)
+  LIBS openfab_export openfab_geometry openfab_material OpenImageIO::OpenImageIO PkgConfig::LIBZIP)
 target_compile_definitions(openfab_export_tests PRIVATE
   ADMESH_EXECUTABLE="${ADMESH_EXECUTABLE}"
   PRUSA_SLICER_EXECUTABLE="${PRUSA_SLICER_EXECUTABLE}")

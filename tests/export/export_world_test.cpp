@@ -8,6 +8,7 @@
 
 #include "core/common/error.h"
 #include "core/geometry/mesh_reader.h"
+#include "core/material/standard_stages.h"
 #include "core/world/world_file.h"
 #include "export_test_support.h"
 
@@ -42,6 +43,24 @@ TEST(ExportWorld, Connex500MeshesEncloseTheWorldsSolids) {
   const double soft = geometry::readMeshFile(dir / "meshes" / "two_m2_soft.stl").enclosedVolume();
   EXPECT_NEAR(hard, 216 - ball, 0.03 * (216 - ball));
   EXPECT_NEAR(soft, ball + small, 0.03 * (ball + small));
+}
+
+TEST(ExportWorld, TheTweezersSampleExportsItsMaskImagesForTheMipSlPrototype) {
+  // The sample README's command: tile-dithered tweezers on the paper's
+  // two-material MIP-SL machine, one mask per material and layer.
+  const auto dir = testing::scratchFolder("world-tweezers");
+  engine::RenderOptions o = renderOptions();
+  o.jobName = "tweezers";
+  o.stages = material::makeStandardStage;
+  exportWorld(world::loadFabWorld(std::string(OPENFAB_SAMPLES) + "/tweezers.fab"), loadPrinterProfile("mipsl-two-material"),
+              {dir, false, "", std::nullopt}, o);
+  std::ifstream in(dir / "export-manifest.json");
+  const auto manifest = nlohmann::json::parse(in);
+  const auto& channels = manifest["outputs"][0]["channels"];
+  ASSERT_EQ(channels.size(), 2u);
+  EXPECT_GT(channels[0]["voxels"].get<int>(), 1000);  // soft grip pads and transitions
+  EXPECT_GT(channels[1]["voxels"].get<int>(), 1000);  // hard hinge and arms
+  EXPECT_EQ(manifest["layers"]["count"], 16);         // 8 mm of 0.5 mm layers
 }
 
 TEST(ExportWorld, WorldTooLargeForTheMachineIsRefused) {

@@ -61,11 +61,17 @@ TEST(Gallery, MicrolensArrayHasTheAnalyticLensVolumeAndBaffles) {
 }
 
 TEST(Gallery, TweezersAreHardAroundTheirControlPointsAndSoftAtTheTips) {
+  // Dithered as the sample says: the paper's level-1 2x2 tiles.
   const world::FabWorld w = world::loadFabWorld(kSamples + "/tweezers.fab");
-  const auto sink = test::render(w, 2, "floyd-steinberg");
+  ASSERT_EQ(w.render.dither, "tiles");
+  const auto sink = test::render(w, 2, "");
   const int soft = w.printer.slotOf(1), hard = w.printer.slotOf(2);
   const double side = 0.5;  // mm, the MIP-SL element
-  const glm::dvec3 points[] = {{38, 50, 4}, {51, 42.5, 4}, {51, 57.5, 4}};
+  std::vector<glm::dvec3> points;
+  for (const auto& f : w.objects[0].graded->field.at("features"))
+    points.push_back({f.at("at")[0].get<double>(), f.at("at")[1].get<double>(), f.at("at")[2].get<double>()});
+  ASSERT_EQ(points.size(), 3u);
+  const double tipsFrom = w.objects[0].transform[3].x + 27;  // the grip pads, 11 mm from the nearest point
   std::int64_t nearHard = 0, near = 0, tipHard = 0, tip = 0;
   for (const auto& [k, slots] : sink->layers())
     for (int j = 0; j < sink->info().height; ++j)
@@ -80,7 +86,7 @@ TEST(Gallery, TweezersAreHardAroundTheirControlPointsAndSoftAtTheTips) {
           ++near;
           nearHard += s == hard;
         }
-        if (c.x > 62) {  // the grip pads, 11 mm from the nearest point
+        if (c.x > tipsFrom) {
           ++tip;
           tipHard += s == hard;
         }
