@@ -33,14 +33,21 @@ void ThresholdDitherer::ditherSlab(const engine::MixtureGrid& mixtures, const Sl
                     });
 }
 
+const std::vector<std::string>& ditherMethods() {
+  static const std::vector<std::string> names = {"threshold", "floyd-steinberg", "error-diffusion-3d", "blue-noise",
+                                                 "tiles"};
+  return names;
+}
+
 std::unique_ptr<Ditherer> makeDitherer(const std::string& name, const world::FabWorld& world) {
   if (name == "threshold") return std::make_unique<ThresholdDitherer>();
   if (name == "floyd-steinberg") return std::make_unique<ErrorDiffusionDitherer>(DiffusionMode::Layer);
   if (name == "error-diffusion-3d") return std::make_unique<ErrorDiffusionDitherer>(DiffusionMode::Volume);
   if (name == "blue-noise") return std::make_unique<BlueNoiseDitherer>();
   if (name == "tiles") return std::make_unique<TileDitherer>(TileDitherSpec::fromWorld(world));
-  throw InputError("dither", "unknown ditherer '" + name +
-                                 "' (known: threshold, floyd-steinberg, error-diffusion-3d, blue-noise, tiles)");
+  std::string known;
+  for (const std::string& m : ditherMethods()) known += (known.empty() ? "" : ", ") + m;
+  throw InputError("dither", "unknown ditherer '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace openfab::dither

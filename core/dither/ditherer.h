@@ -7,6 +7,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/engine/mixture.h"
 #include "core/world/fab_world.h"
@@ -46,6 +47,9 @@ class ThresholdDitherer final : public Ditherer {
 // The material with the largest quantity in voxel v (0 for void); ties go
 // to the lower palette slot.
 engine::MaterialSlot largestShare(const engine::MixtureGrid& mixtures, std::size_t v);
+
+// The names makeDitherer knows, in the order a user would try them.
+const std::vector<std::string>& ditherMethods();
 
 // Creates a ditherer by name: "threshold", "floyd-steinberg" (per layer),
 // "error-diffusion-3d" (across layers too), "blue-noise" (ordered) or

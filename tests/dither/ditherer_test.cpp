@@ -24,8 +24,15 @@ TEST(ThresholdDitherer, TakesTheLargestQuantityAndKeepsVoid) {
 }
 
 TEST(MakeDitherer, KnowsEveryMethodByName) {
-  for (const char* name : {"threshold", "floyd-steinberg", "error-diffusion-3d", "blue-noise"})
+  ASSERT_EQ(ditherMethods().size(), 5u);
+  for (const std::string& name : ditherMethods()) {
+    if (name == "tiles") {
+      // Only with the world's tile library.
+      EXPECT_THROW(makeDitherer(name, world::FabWorld{}), InputError);
+      continue;
+    }
     EXPECT_EQ(makeDitherer(name, world::FabWorld{})->name(), name);
+  }
   try {
     makeDitherer("jarvis", world::FabWorld{});
     FAIL();

@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStandardItemModel>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -229,6 +230,28 @@ class MainWindowTest : public QObject {
     QCOMPARE(countSlot(*afterLight, light), 0);
     // The light voxels turn red; the dither's choices stay (same mixtures).
     QCOMPARE(countSlot(*afterLight, red), countSlot(*afterScale, red) + countSlot(*afterScale, light));
+  }
+
+  // The dither chooser under the slice: the world's render.dither, which
+  // the preview follows. Marble's mixtures turn from threshold halves into
+  // a Floyd-Steinberg pattern; tiles need a tile library the cube lacks.
+  void ditherChoiceChangesTheSlice() {
+    MainWindow window(kBestDevice);
+    QVERIFY(openMarbleCube(window));
+    auto* dither = window.findChild<QComboBox*>("dither");
+    QVERIFY(dither);
+    QCOMPARE(dither->currentText(), QString("threshold"));
+    auto* methods = qobject_cast<QStandardItemModel*>(dither->model());
+    QVERIFY(methods && !methods->item(dither->findText("tiles"))->isEnabled());
+    const auto before = window.shownSlice();
+    const int i = dither->findText("floyd-steinberg");
+    dither->setCurrentIndex(i);
+    Q_EMIT dither->activated(i);
+    QCOMPARE(window.document().world().render.dither, std::string("floyd-steinberg"));
+    const auto after = nextSlice(window, before);
+    QVERIFY(after != before);
+    QVERIFY(after->slots != before->slots);
+    QVERIFY(window.document().isModified());
   }
 
   // Breaking the fablet underlines the error at its line, lists it in the

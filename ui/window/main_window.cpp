@@ -1,5 +1,6 @@
 #include "ui/window/main_window.h"
 
+#include <QComboBox>
 #include <QDockWidget>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -7,6 +8,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStandardItemModel>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QToolButton>
@@ -14,6 +16,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "core/common/memory.h"
+#include "core/dither/ditherer.h"
 #include "core/openfl/compiler.h"
 #include "ui/editor/fablet_editor.h"
 #include "ui/editor/problems_list.h"
@@ -114,6 +117,15 @@ void MainWindow::buildViews() {
   layerRow->addWidget(layerSlider_, 1);
   layerRow->addWidget(layerSpin_);
   layerRow->addWidget(heightLabel_);
+  ditherBox_ = new QComboBox;
+  ditherBox_->setObjectName("dither");
+  ditherBox_->setToolTip(tr("How mixtures become one material per voxel (the world's render.dither; "
+                            "the preview and the export use it)"));
+  for (const std::string& m : dither::ditherMethods()) ditherBox_->addItem(QString::fromStdString(m));
+  connect(ditherBox_, &QComboBox::activated, this,
+          [this](int i) { document_->setDither(ditherBox_->itemText(i).toStdString()); });
+  layerRow->addWidget(new QLabel(tr("Dither")));
+  layerRow->addWidget(ditherBox_);
   layout->addLayout(layerRow);
   layout->addWidget(hoverLabel_);
   setCentralWidget(centre);
@@ -175,6 +187,11 @@ void MainWindow::updateMemory() {
 
 void MainWindow::onWorldReplaced() {
   const world::FabWorld& w = document_->world();
+  // Tiles need the world's tile library (render.tiles).
+  auto* methods = qobject_cast<QStandardItemModel*>(ditherBox_->model());
+  if (const int tiles = ditherBox_->findText("tiles"); methods && tiles >= 0)
+    methods->item(tiles)->setEnabled(w.render.tiles.has_value());
+  ditherBox_->setCurrentIndex(ditherBox_->findText(QString::fromStdString(w.render.dither)));
   builds_.clear();
   shown_.reset();
   worldView_->setBuildVolume(w.printer.buildVolumeMm);

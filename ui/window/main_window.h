@@ -16,6 +16,7 @@
 #include "ui/preview/slice_result.h"
 
 class QActionGroup;
+class QComboBox;
 class QLabel;
 class QMenu;
 class QProgressBar;
@@ -109,6 +110,7 @@ class MainWindow : public QMainWindow {
   QSlider* layerSlider_ = nullptr;
   QSpinBox* layerSpin_ = nullptr;
   QLabel* heightLabel_ = nullptr;
+  QComboBox* ditherBox_ = nullptr;  // the world's render.dither
   QLabel* hoverLabel_ = nullptr;
   QLabel* previewStatus_ = nullptr;
   QLabel* deviceLabel_ = nullptr;

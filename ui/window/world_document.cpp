@@ -71,6 +71,12 @@ void WorldDocument::setUniform(int index, const std::string& name, const nlohman
   edited();
 }
 
+void WorldDocument::setDither(const std::string& method) {
+  if (world_.render.dither == method) return;
+  world_.render.dither = method;
+  edited();
+}
+
 void WorldDocument::removeUniform(int index, const std::string& name) {
   world::Object& o = object(index);
   if (!o.fablet || !o.fablet->uniforms.contains(name)) return;

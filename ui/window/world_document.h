@@ -42,6 +42,8 @@ class WorldDocument : public QObject {
   void setObjectTranslation(int object, const glm::dvec3& translationMm);
   void setObjectMaterial(int object, int materialId);
   void setUniform(int object, const std::string& name, const nlohmann::json& value);
+  // The print's dither method (render.dither), which the preview shows.
+  void setDither(const std::string& method);
   // Drops a value the fablet does not declare (binding would reject it).
   void removeUniform(int object, const std::string& name);
 
