@@ -20,6 +20,8 @@ void warnAboutShapes(const world::FabWorld& world);
 fablet::RuntimeOptions fabletRuntimeOptions(const std::string& device);
 
 std::string humanBytes(double bytes);
+// "4800 ", "2.7 M", "1.25 G": a count with its SI prefix, to be followed
+// by the unit ("%svoxels/s").
 std::string humanCount(double count);
 std::string humanSeconds(double seconds);
 

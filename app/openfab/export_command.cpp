@@ -58,7 +58,7 @@ void runExport(const ExportArgs& args) {
   output.resume = args.resume;
   const output::RenderStats stats = exporter::exportWorld(world, profile, output, render);
   if (!args.quiet)
-    std::fprintf(stderr, "exported %s voxels for %s in %s; peak memory %s\n",
+    std::fprintf(stderr, "exported %svoxels for %s in %s; peak memory %s\n",
                  humanCount(double(stats.voxelsProcessed)).c_str(), profile.printer.name.c_str(),
                  humanSeconds(stats.wallSeconds).c_str(), humanBytes(double(stats.peakResidentBytes)).c_str());
   const auto manifest = std::filesystem::absolute(args.output) / "export-manifest.json";

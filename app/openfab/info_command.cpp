@@ -3,6 +3,7 @@
 
 #include "app/openfab/cli_support.h"
 #include "app/openfab/commands.h"
+#include "core/dither/tile_ditherer.h"
 #include "core/engine/render.h"
 #include "core/world/world_file.h"
 
@@ -40,7 +41,18 @@ void runInfo(const std::string& path) {
   const double voxels = double(e.colHi - e.colLo) * (e.rowHi - e.rowLo) * e.layerHi;
   std::printf("slices   %d of %d x %d voxels (%.2f x %.2f mm)\n", e.layerHi, e.colHi - e.colLo, e.rowHi - e.rowLo,
               (e.colHi - e.colLo) * frame.voxelSizeMm.x, (e.rowHi - e.rowLo) * frame.voxelSizeMm.y);
-  std::printf("voxels   %.0f (%s)\n", voxels, humanCount(voxels).c_str());
+  std::printf("voxels   %.0f (%svoxels)\n", voxels, humanCount(voxels).c_str());
+  std::printf("render   dither %s, support %s\n", world.render.dither.c_str(),
+              world.render.support && p.supportMaterialId ? "on" : "off");
+  if (world.render.dither == "tiles") {
+    // Reads the library now, so a bad one is reported before a render.
+    const dither::TileDitherSpec tiles = dither::TileDitherSpec::fromWorld(world);
+    const auto& t = *world.render.tiles;
+    const auto& first = tiles.patterns.front();
+    std::printf("tiles    %s: %zu patterns of %d x %d%s elements, %s diffusion, E %g..%g Pa\n", t.library.string().c_str(),
+                tiles.patterns.size(), first.side, first.side, first.dimension == 3 ? (" x " + std::to_string(first.side)).c_str() : "",
+                t.diffusion.c_str(), tiles.softModulus, tiles.hardModulus);
+  }
 }
 
 }  // namespace

@@ -121,7 +121,7 @@ void runRender(const RenderArgs& args) {
     std::fprintf(stderr, "resumed after slice %d (earlier slices were complete and verified)\n", sink.resumeFromLayer());
   if (!args.quiet) {
     std::fprintf(stderr,
-                 "rendered %s voxels in %s (%svoxels/s) on %d threads; first slice after %s; "
+                 "rendered %svoxels in %s (%svoxels/s) on %d threads; first slice after %s; "
                  "peak memory %s (engine %s)\n",
                  humanCount(double(stats.voxelsProcessed)).c_str(), humanSeconds(stats.wallSeconds).c_str(),
                  humanCount(stats.wallSeconds > 0 ? stats.voxelsProcessed / stats.wallSeconds : 0).c_str(),

@@ -189,6 +189,23 @@ TEST(Cli, InfoPrintsObjectsBoundsAndCounts) {
   EXPECT_NE(r.output.find("voxels   "), std::string::npos);
 }
 
+TEST(Cli, InfoNamesTheDitherAndChecksTheTileLibrary) {
+  auto r = runCli("info " + kSamples + "/graded-bar-tiles.fab");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("render   dither tiles, support off"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("8 patterns of 3 x 3 elements, tensile diffusion"), std::string::npos) << r.output;
+  // A broken library is reported by info, before any render.
+  const fs::path dir = freshDir("tiles-info");
+  fs::create_directories(dir / "tiles");
+  fs::create_directories(dir / "meshes");
+  fs::copy_file(kSamples + "/meshes/cube.obj", dir / "meshes/cube.obj");
+  fs::copy_file(kSamples + "/graded-bar-tiles.fab", dir / "w.fab");
+  writeText(dir / "tiles/paper-3x3.json", "{\"format\": \"openfab-tile-library\", \"version\": 7}");
+  r = runCli("info " + (dir / "w.fab").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("paper-3x3.json"), std::string::npos) << r.output;
+}
+
 TEST(Cli, OpenMeshIsReportedWithItsBoundaryEdges) {
   const fs::path dir = freshDir("open");
   writeText(dir / "w.fab", smallWorld("stanford-bunny.obj"));
