@@ -1,5 +1,6 @@
 #include "core/dither/tile_ditherer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -11,11 +12,11 @@
 namespace openfab::dither {
 namespace {
 
-tiles::TileDiffusion diffusionNamed(const std::string& name) {
-  if (name == "closest") return tiles::TileDiffusion::None;
-  if (name == "floyd-steinberg") return tiles::TileDiffusion::FloydSteinberg;
-  if (name == "tensile-along-load") return tiles::TileDiffusion::TensileAlongLoad;
-  return tiles::TileDiffusion::Tensile;  // the world file admits only these names
+tiles::TileDiffusion diffusionNamed(const std::string& name, const std::string& where) {
+  const auto& names = world::TileDitherSettings::kDiffusions;
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw InputError(where, "field 'diffusion': unknown '" + name + "'");
+  return static_cast<tiles::TileDiffusion>(it - names.begin());
 }
 
 // What a voxel is to the tiles: its modulus (> 0) when its mixture holds
@@ -52,7 +53,7 @@ TileDitherSpec TileDitherSpec::fromWorld(const world::FabWorld& world) {
   spec.hardModulus = library.options.hard;
   spec.softSlot = engine::MaterialSlot(world.printer.slotOf(settings.softMaterialId));
   spec.hardSlot = engine::MaterialSlot(world.printer.slotOf(settings.hardMaterialId));
-  spec.diffusion = diffusionNamed(settings.diffusion);
+  spec.diffusion = diffusionNamed(settings.diffusion, where);
   spec.loadAxis = settings.loadAxis.value_or(-1);
   // A graded object of the same pair must mean the same moduli by its hard
   // share, or the tiles would print another part than the one designed.

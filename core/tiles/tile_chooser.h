@@ -12,6 +12,7 @@
 
 namespace openfab::tiles {
 
+// In the order of world::TileDitherSettings::kDiffusions ("closest", ...).
 enum class TileDiffusion { None, FloydSteinberg, Tensile, TensileAlongLoad };
 
 class TileChooser {

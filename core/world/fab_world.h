@@ -4,6 +4,7 @@
 // fablet binding. Built from a .fab file by loadFabWorld() or in code with
 // the methods below; both paths end in validate(), so a world built in code
 // gets the same checks and messages as one read from a file.
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -70,10 +71,13 @@ struct Object {
 // between two printer materials, with a tile library made by
 // `openfab tiles build`.
 struct TileDitherSettings {
+  // The diffusions a world may name, in tiles::TileDiffusion's order.
+  static constexpr std::array<const char*, 4> kDiffusions = {"closest", "floyd-steinberg", "tensile",
+                                                             "tensile-along-load"};
   std::filesystem::path library;
   int softMaterialId = 0;
   int hardMaterialId = 0;
-  std::string diffusion = "tensile";  // closest, floyd-steinberg, tensile, tensile-along-load
+  std::string diffusion = "tensile";  // one of kDiffusions
   std::optional<int> loadAxis;        // 0 x, 1 y, 2 z; needed by tensile-along-load
   std::optional<int> level;           // library level; unset: the highest
 };

@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -83,9 +84,12 @@ TileDitherSettings parseTileDither(const JsonFields& f, const std::filesystem::p
   t.softMaterialId = f.integer("soft");
   t.hardMaterialId = f.integer("hard");
   t.diffusion = f.string("diffusion", t.diffusion);
-  if (t.diffusion != "closest" && t.diffusion != "floyd-steinberg" && t.diffusion != "tensile" &&
-      t.diffusion != "tensile-along-load")
-    f.fail("diffusion", "unknown '" + t.diffusion + "' (known: closest, floyd-steinberg, tensile, tensile-along-load)");
+  const auto& known = TileDitherSettings::kDiffusions;
+  if (std::find(known.begin(), known.end(), t.diffusion) == known.end()) {
+    std::string names;
+    for (const char* k : known) names += (names.empty() ? "" : ", ") + std::string(k);
+    f.fail("diffusion", "unknown '" + t.diffusion + "' (known: " + names + ")");
+  }
   if (f.has("load_axis")) {
     const std::string axis = f.string("load_axis");
     if (axis != "x" && axis != "y" && axis != "z") f.fail("load_axis", "expected \"x\", \"y\" or \"z\"");
