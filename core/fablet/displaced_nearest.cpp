@@ -1,6 +1,7 @@
 #include "core/fablet/displaced_nearest.h"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -40,9 +41,10 @@ glm::vec3 weightsIn(const tessellate::SurfaceFrames& frames, const tessellate::S
 }  // namespace
 
 DisplacedNearest::DisplacedNearest(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
-                                   std::size_t cacheBytes)
+                                   std::size_t cacheBytes, Exactness exactness)
     : phase_(phase), grid_(frame), cacheBytes_(cacheBytes), bound_(static_cast<float>(phase.bound())),
-      tolerance_(kTolerance * static_cast<float>(std::min({frame.voxelSizeMm.x, frame.voxelSizeMm.y, frame.voxelSizeMm.z}))) {
+      tolerance_(kTolerance * static_cast<float>(std::min({frame.voxelSizeMm.x, frame.voxelSizeMm.y, frame.voxelSizeMm.z}))),
+      exactness_(exactness) {
   const tessellate::SurfaceFrames& frames = phase.frames();
   for (std::uint32_t t = 0; t < frames.triangleCount(); ++t)
     tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase), patches_);
@@ -67,13 +69,16 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   // 1. Each new cell's flat candidates. The nearest displaced point P of a
   //    voxel p within R (the cell radius) of the centre c is within
   //    d(p) + R <= d(c) + 2R of c, and its flat patch within b more; and
-  //    d(c) <= d_flat(c) + b. So every flat patch within d_flat(c) + 2R + 2b.
+  //    d(c) <= d_flat(c) + b. So every flat patch within d_flat(c) + 2R + 2b,
+  //    and, for voxels within the band, within B + R + b.
   std::vector<std::vector<NearestSurface::Candidate>> flat(made.size());
+  const float reach = exactness_.band + grid_.cellRadius() + bound_;
   grid_.forRows(made, [&](std::size_t k, float& bound) {
     const glm::vec3 c = grid_.cellCentre(made[k]);
-    const float d = flat_->query(c, withSlack(bound)).distance;
+    const float d = bound <= reach ? flat_->query(c, withSlack(bound)).distance
+                                   : flat_->queryWithin(c, withSlack(reach)).distance;
     bound = d;
-    flat[k] = flat_->collect(c, withSlack(d + 2 * grid_.cellRadius() + 2 * bound_));
+    if (std::isfinite(d)) flat[k] = flat_->collect(c, withSlack(std::min(d + 2 * grid_.cellRadius() + 2 * bound_, reach)));
   });
 
   // 2. Displace what the chunk reaches: the new cells' flat lists and
@@ -128,10 +133,11 @@ void DisplacedNearest::narrow(const glm::vec3& centre, float radius, std::vector
   std::sort(list.begin(), list.end());
   // The centre's distance d, then every patch that can be nearest to a
   // point within r of the centre: its bound from the centre is at most
-  // d + 2r.
+  // d + 2r (and B + r for points within the band B).
   MicroHit best;
+  best.distance = withSlack(exactness_.band + radius);
   search(centre, centre, list, best);
-  const float limit = withSlack(best.distance + 2.0f * radius);
+  const float limit = withSlack(std::min(best.distance + 2.0f * radius, exactness_.band + radius));
   list.erase(std::find_if(list.begin(), list.end(), [&](const auto& c) { return c.distance > limit; }), list.end());
   list.shrink_to_fit();
 }
@@ -184,7 +190,7 @@ void DisplacedNearest::search(const glm::vec3& p, const glm::vec3& centre,
   for (const NearestSurface::Candidate& c : list) {
     // Sorted by their bound from the centre, which is 1-Lipschitz: no
     // later patch can come nearer.
-    if (c.distance - shift > withSlack(best.distance) - tolerance_) break;
+    if (c.distance - shift > withSlack(best.distance) - tolerance_ || best.distance < exactness_.enough) break;
     resident_[c.triangle]->search(p, c.triangle, tolerance_, best);
   }
 }
@@ -197,6 +203,9 @@ void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint>
     const glm::ivec3 v(x, first.y, first.z);
     const glm::vec3 p = grid_.voxelCentre(v);
     MicroHit best;
+    // Farther voxels need no point; the tolerance keeps the answers of
+    // voxels just inside the band what they would be without it.
+    best.distance = withSlack(exactness_.band) + tolerance_;
     if ((x & (kChain - 1)) != 0 && previous.patch != ~0u)
       resident_[previous.patch]->test(p, previous.patch, previous.micro, best);
     const OctantGrid::Octant& o = grid_.octant(v);

@@ -32,6 +32,14 @@
 // the chain restarts at every cell boundary (x a multiple of 8), so what a
 // voxel gets does not depend on where its run began.
 //
+// With a distance band B (distance_band.h) only voxels within B of the
+// surface need answers: their nearest displaced point is within B + R of
+// the cell centre and its flat patch within b more, so flat lists stop at
+// B + R + b, and a cell with no flat patch that near displaces nothing.
+// A voxel farther than B gets no point (distance infinity). For a step
+// result, a voxel's search stops at the first point nearer than its first
+// step.
+//
 // Distances are exact to a quarter of a voxel (kTolerance): never below
 // the true distance, at most that much above it. Deep inside a rounded part a
 // whole cap of micro geometry lies within a hair of the nearest distance,
@@ -59,7 +67,7 @@ class DisplacedNearest final : public NearestIndex {
   // `phase` displaces the surface (its bound must be positive); it is
   // called from prepare() only, on the caller's thread.
   DisplacedNearest(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
-                   std::size_t cacheBytes = std::size_t(256) << 20);
+                   std::size_t cacheBytes = std::size_t(256) << 20, Exactness exactness = {});
 
   void prepare(std::span<const glm::ivec3> voxels) override;
   void queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const override;
@@ -88,6 +96,7 @@ class DisplacedNearest final : public NearestIndex {
   std::size_t cacheBytes_;
   float bound_;
   float tolerance_;  // mm
+  Exactness exactness_;
   std::vector<tessellate::Patch> patches_;
   std::unique_ptr<NearestSurface> flat_;  // one flat triangle per patch
   std::vector<std::unique_ptr<PatchGeometry>> resident_;  // per patch, null when not cached

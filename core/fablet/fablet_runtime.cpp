@@ -10,6 +10,7 @@
 #include "core/fablet/fablet_volume_stage.h"
 #include "core/fablet/texture_binding.h"
 #include "core/material/standard_stages.h"
+#include "core/openfl/distance_band.h"
 #include "core/openfl/fablet_cache.h"
 #include "core/openfl/uniform_binder.h"
 
@@ -134,9 +135,14 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
     surface = std::make_shared<const NearestSurface>(std::vector<glm::vec3>(placedMm.begin(), placedMm.end()),
                                                      mesh.triangles);
   auto volume = std::make_unique<Kernel>(gpu, *fablet, "volume", capacity, uniforms, textures.texels);
-  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(),
-                                             usesDistance, queriesNearest, std::move(surface), std::move(attributes),
-                                             std::move(displacement), frame);
+  NearestUse use{usesDistance, queriesNearest, {}};
+  if (std::optional<openfl::DistanceNeeds> needs = openfl::evaluateDistanceBand(r, uniforms)) {
+    use.exactness.band = static_cast<float>(needs->band);
+    // A margin no float rounding of the fablet's comparisons comes near.
+    use.exactness.enough = std::max(0.0f, static_cast<float>(needs->firstStep * (1 - 1e-4) - 1e-4));
+  }
+  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(), use,
+                                             std::move(surface), std::move(attributes), std::move(displacement), frame);
 }
 
 }  // namespace openfab::fablet

@@ -15,21 +15,28 @@ namespace {
 // Voxels per group of nearest queries (see runChunk).
 constexpr std::size_t kNearestGroup = std::size_t(1) << 15;
 
+// The cache of displaced patches for nearest queries (displaced_nearest.h).
+constexpr std::size_t kDisplacedCacheBytes = std::size_t(256) << 20;
+
+// The distance a voxel beyond the band reads: farther than the band by a
+// margin no float rounding of the fablet's thresholds comes near.
+float beyondBand(float band) { return 2 * band + 1.0f; }
+
 }  // namespace
 
-FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance,
-                                     bool queriesNearest, std::shared_ptr<const NearestSurface> surface,
+FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, NearestUse use,
+                                     std::shared_ptr<const NearestSurface> surface,
                                      std::shared_ptr<const NearestAttributes> attributes,
                                      std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame)
-    : kernel_(std::move(volume)), capacity_(mixtureCapacity), usesDistance_(usesDistance), surface_(std::move(surface)),
+    : kernel_(std::move(volume)), capacity_(mixtureCapacity), use_(use), surface_(std::move(surface)),
       attributes_(std::move(attributes)), displacement_(std::move(displacement)), frame_(frame) {
-  if (!queriesNearest) return;
+  if (!use_.queries) return;
   // The engine voxelizes the displaced surface when the bound is positive
   // (engine/placed_object.cpp); distances must measure to that surface.
   if (displacement_ && displacement_->bound() > 0)
-    nearest_ = std::make_unique<DisplacedNearest>(*displacement_, frame_);
+    nearest_ = std::make_unique<DisplacedNearest>(*displacement_, frame_, kDisplacedCacheBytes, use_.exactness);
   else
-    nearest_ = std::make_unique<NearestCells>(*surface_, frame_);
+    nearest_ = std::make_unique<NearestCells>(*surface_, frame_, use_.exactness);
 }
 
 std::size_t FabletVolumeStage::bytes() const {
@@ -68,10 +75,19 @@ void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piec
   std::uint32_t* records = kernel_->words("nearest").data();
   std::vector<NearestPoint> hits(piece.x1 - piece.x0);
   nearest_->queryRun({slab.originColumn + piece.x0, slab.originRow + span.row, slab.firstLayer + span.layer}, hits);
+  const int y = slab.originRow + span.row, z = slab.firstLayer + span.layer;
   for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
-    const NearestPoint& hit = hits[x - piece.x0];
+    NearestPoint hit = hits[x - piece.x0];
+    if (hit.distance > use_.exactness.band) {
+      // Beyond the band: a point straight above the voxel centre (the
+      // fablet reads distance() only at the centre, or the band would be
+      // unbounded).
+      hit.distance = beyondBand(use_.exactness.band);
+      hit.point = glm::vec3(frame_.centreMm(slab.originColumn + x, 0), frame_.centreMm(y, 1),
+                            frame_.centreMm(z, 2) + hit.distance);
+    }
     std::uint32_t* r = records + (piece.first + std::size_t(x - piece.x0)) * stride;
-    if (usesDistance_) {
+    if (use_.distance) {
       r[0] = std::bit_cast<std::uint32_t>(hit.point.x);
       r[1] = std::bit_cast<std::uint32_t>(hit.point.y);
       r[2] = std::bit_cast<std::uint32_t>(hit.point.z);

@@ -11,7 +11,8 @@
 //      @nearest varyings: exact, from the base mesh (nearest_cells.h) or,
 //      when the fablet displaces the surface, from its micro geometry
 //      (displaced_nearest.h), a group of 2^15 voxels at a time so that what
-//      the nearest caches must hold at once stays bounded,
+//      the nearest caches must hold at once stays bounded; only voxels
+//      within the fablet's distance band get exact answers,
 //   3. runs the kernel on the device (a GPU, or lavapipe on the CPU),
 //   4. copies the compositions into the slab's mixture grid.
 // Voxels are processed in span order and every step is a pure function of
@@ -28,14 +29,24 @@
 
 namespace openfab::fablet {
 
+// What the volume kernel reads of the nearest surface point.
+struct NearestUse {
+  bool distance = false;  // distance()
+  bool queries = false;   // distance() or @nearest varyings
+  // What the fablet's result needs of distances (openfl/distance_band.h):
+  // voxels beyond the band get one distance beyond it instead of an exact
+  // query, and for a step result voxels within its first step the first
+  // point found that near.
+  Exactness exactness;
+};
+
 class FabletVolumeStage final : public engine::VolumeStage {
  public:
-  // `queriesNearest`: the fablet reads distance() or @nearest varyings
-  // (`attributes` is null when it reads no @nearest varying).
+  // `attributes` is null when the fablet reads no @nearest varying.
   // `displacement` is the fablet's surface phase when it has @Surface.
   // `surface` is the base mesh for nearest queries; it is needed only when
   // the surface is not displaced.
-  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, bool usesDistance, bool queriesNearest,
+  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, NearestUse use,
                     std::shared_ptr<const NearestSurface> surface, std::shared_ptr<const NearestAttributes> attributes,
                     std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame);
 
@@ -46,6 +57,7 @@ class FabletVolumeStage final : public engine::VolumeStage {
   // the object's footprint and a fixed cap of displaced patches).
   std::size_t bytes() const override;
   tessellate::SurfacePhase* surfacePhase() override { return displacement_.get(); }
+  const NearestUse& nearestUse() const { return use_; }
 
  private:
   struct Piece {
@@ -59,7 +71,7 @@ class FabletVolumeStage final : public engine::VolumeStage {
 
   std::unique_ptr<Kernel> kernel_;
   int capacity_;
-  bool usesDistance_;
+  NearestUse use_;
   std::shared_ptr<const NearestSurface> surface_;
   std::shared_ptr<const NearestAttributes> attributes_;
   std::unique_ptr<FabletSurfacePhase> displacement_;

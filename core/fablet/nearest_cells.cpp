@@ -1,13 +1,21 @@
 #include "core/fablet/nearest_cells.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
 namespace openfab::fablet {
 
-NearestCells::NearestCells(const NearestSurface& surface, const voxel::VoxelFrame& frame)
-    : surface_(surface), grid_(frame) {}
+namespace {
+
+// The margins cover float rounding in the distances.
+float withSlack(float d) { return d * 1.0001f + 1e-5f; }
+
+}  // namespace
+
+NearestCells::NearestCells(const NearestSurface& surface, const voxel::VoxelFrame& frame, Exactness exactness)
+    : surface_(surface), grid_(frame), exactness_(exactness) {}
 
 void NearestCells::prepare(std::span<const glm::ivec3> voxels) {
   const std::vector<glm::ivec3> made = grid_.admit(voxels);
@@ -16,16 +24,19 @@ void NearestCells::prepare(std::span<const glm::ivec3> voxels) {
 
 void NearestCells::build(const glm::ivec3& cell, float& bound) {
   const glm::vec3 c = grid_.cellCentre(cell);
-  const float d = surface_.query(c, bound * 1.0001f + 1e-5f).distance;
+  // A voxel within the band has its nearest triangle within band + R of c.
+  const float reach = exactness_.band + grid_.cellRadius();
+  const float d = bound <= reach ? surface_.query(c, withSlack(bound)).distance
+                                 : surface_.queryWithin(c, withSlack(reach)).distance;
   bound = d;
-  // The margins cover float rounding in the distances.
+  if (!std::isfinite(d)) return;  // no voxel of the band: no lists
   const std::vector<NearestSurface::Candidate> all =
-      surface_.collect(c, (d + 2 * grid_.cellRadius()) * 1.0001f + 1e-5f);
+      surface_.collect(c, withSlack(std::min(d + 2 * grid_.cellRadius(), reach)));
   // Several rows build at once, but each cell is its own: no two calls
   // write the same entry, and admit() made every entry before.
   for (OctantGrid::Octant& oct : grid_.cell(cell).octants) {
     const float dOct = surface_.nearestAmong(oct.centre, all, c).distance;
-    const float limit = (dOct + 2 * grid_.octantRadius()) * 1.0001f + 1e-5f;
+    const float limit = withSlack(std::min(dOct + 2 * grid_.octantRadius(), exactness_.band + grid_.octantRadius()));
     const float shift = glm::length(oct.centre - c);
     for (const NearestSurface::Candidate& k : all) {
       if (k.distance - shift > limit) break;  // sorted: no later one is near enough
@@ -40,7 +51,8 @@ void NearestCells::queryRun(const glm::ivec3& first, std::span<NearestPoint> out
   for (std::size_t i = 0; i < out.size(); ++i) {
     const glm::ivec3 v = first + glm::ivec3(int(i), 0, 0);
     const OctantGrid::Octant& oct = grid_.octant(v);
-    out[i] = surface_.nearestAmong(grid_.voxelCentre(v), oct.candidates, oct.centre);
+    out[i] = surface_.nearestAmong(grid_.voxelCentre(v), oct.candidates, oct.centre, withSlack(exactness_.band),
+                                   exactness_.enough);
   }
 }
 

@@ -20,6 +20,13 @@
 // holds every octant's candidates). Halving r halves both the shell and the
 // scan's slack |c - p|.
 //
+// A fablet whose result is the same for every distance beyond a band B
+// (distance_band.h) needs exact answers only within B of the surface: a
+// voxel there has its nearest triangle within B + R of c, so lists stop
+// at that radius, and a cell with nothing within it holds no voxel of the
+// band and needs no list at all. A step result needs no more than some
+// point nearer than its first step: a voxel's scan stops at the first.
+//
 // The cells themselves, and their lifetime, are octant_grid.h's.
 #include <span>
 
@@ -34,7 +41,7 @@ namespace openfab::fablet {
 
 class NearestCells final : public NearestIndex {
  public:
-  NearestCells(const NearestSurface& surface, const voxel::VoxelFrame& frame);
+  NearestCells(const NearestSurface& surface, const voxel::VoxelFrame& frame, Exactness exactness = {});
 
   // Makes the cells of every voxel in `voxels` available, in parallel, and
   // drops cells below the lowest of them.
@@ -49,6 +56,7 @@ class NearestCells final : public NearestIndex {
 
   const NearestSurface& surface_;
   OctantGrid grid_;
+  Exactness exactness_;
 };
 
 }  // namespace openfab::fablet

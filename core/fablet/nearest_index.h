@@ -3,6 +3,7 @@
 // surface is an object's base mesh (nearest_cells.h) or its displaced
 // micro geometry (displaced_nearest.h): make a chunk's voxels queryable,
 // then query them in parallel.
+#include <limits>
 #include <span>
 
 #include <glm/vec3.hpp>
@@ -10,6 +11,16 @@
 #include "core/fablet/nearest_surface.h"
 
 namespace openfab::fablet {
+
+// How exact answers must be, for a fablet whose result is the same for
+// every distance beyond a band, and (a step result) for every distance
+// within its first step (openfl/distance_band.h): a voxel farther than
+// `band` from the surface may get any point farther than `band`, and one
+// nearer than `enough` any point nearer than `enough`.
+struct Exactness {
+  float band = std::numeric_limits<float>::infinity();
+  float enough = 0;
+};
 
 class NearestIndex {
  public:

@@ -113,7 +113,16 @@ std::size_t NearestSurface::bytes() const {
 }
 
 NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
+  const NearestPoint near = queryWithin(p, radius);
+  if (!std::isfinite(near.distance) && std::isfinite(radius)) return query(p);
+  return near;
+}
+
+NearestPoint NearestSurface::queryWithin(const glm::vec3& p, float radius) const {
+  // Starting from `radius` keeps triangles whose boxes meet the sphere but
+  // that lie farther out.
   QueryState state{this, p, {}};
+  state.best.distance = radius;
   pointQuery(scene_->scene, p, radius, [](RTCPointQueryFunctionArguments* args) {
     auto* s = static_cast<QueryState*>(args->userPtr);
     s->surface->consider(s->p, args->primID, s->best);
@@ -123,8 +132,7 @@ NearestPoint NearestSurface::query(const glm::vec3& p, float radius) const {
     }
     return false;
   }, &state);
-  if (!std::isfinite(state.best.distance) && std::isfinite(radius)) return query(p);
-  return state.best;
+  return state.best.distance < radius ? state.best : NearestPoint{};
 }
 
 std::vector<NearestSurface::Candidate> NearestSurface::collect(const glm::vec3& c, float radius) const {
@@ -152,11 +160,12 @@ NearestSurface::Candidate NearestSurface::candidate(const glm::vec3& c, std::uin
 }
 
 NearestPoint NearestSurface::nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates,
-                                          const glm::vec3& centre) const {
+                                          const glm::vec3& centre, float radius, float enough) const {
   const glm::vec3 offset = p - centre;
   const float length = glm::length(offset);
   const glm::vec3 scaled = offset * (1.0f / 127);
   NearestPoint best;
+  best.distance = radius;
   for (const Candidate& k : candidates) {
     // The margins keep float rounding from skipping an exact tie.
     const float margin = 1e-5f * (1.0f + k.distance);
@@ -171,6 +180,7 @@ NearestPoint NearestSurface::nearestAmong(const glm::vec3& p, std::span<const Ca
                         scaled.z * k.direction[2] - (unknown ? length : kDirectionError * length);
     if (bound - margin > best.distance) continue;
     consider(p, k.triangle, best);
+    if (best.distance < enough) break;
   }
   return best;
 }

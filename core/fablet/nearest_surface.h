@@ -44,6 +44,9 @@ class NearestSurface {
   // rounding of a Lipschitz bound can give, costs a second, unbounded
   // query. Thread-safe.
   NearestPoint query(const glm::vec3& p, float radius = std::numeric_limits<float>::infinity()) const;
+  // The nearest surface point within `radius` of `p`; distance infinity
+  // when there is none. Thread-safe.
+  NearestPoint queryWithin(const glm::vec3& p, float radius) const;
 
   // A triangle, its distance to some reference point c (a cell centre),
   // and the direction u from its closest point to c, in 1/127 steps (zero
@@ -68,8 +71,11 @@ class NearestSurface {
   // them, relative to `centre`). The scan stops at the first candidate
   // whose lower bound distance - |p - centre| exceeds the best found, and
   // skips those whose convexity bound (see Candidate) does, so only a few
-  // get the full closest-point test.
-  NearestPoint nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, const glm::vec3& centre) const;
+  // get the full closest-point test. Only points within `radius` count:
+  // with none, the result's distance is `radius`. The scan stops at the
+  // first point nearer than `enough`, which then is the answer.
+  NearestPoint nearestAmong(const glm::vec3& p, std::span<const Candidate> candidates, const glm::vec3& centre,
+                            float radius = std::numeric_limits<float>::infinity(), float enough = 0) const;
 
   std::size_t bytes() const;
 

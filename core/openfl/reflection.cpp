@@ -1,5 +1,6 @@
 #include "core/openfl/reflection.h"
 
+#include "core/openfl/distance_band.h"
 #include "core/openfl/std140_layout.h"
 #include "core/openfl/varying_binding.h"
 
@@ -86,6 +87,7 @@ json reflect(const FabletDecl& fablet, const CompileOptions& options, const Comp
   std::vector<VolumeVaryingBinding> nearest = bindVolumeVaryings(fablet);
   r["uses_distance"] = usesDistance;
   r["uses_nearest"] = !nearest.empty();
+  r["distance_band"] = distanceBand(fablet);
 
   if (fablet.surface.present) {
     abi::RecordLayout in = abi::surfaceInputLayout(fablet.surface);

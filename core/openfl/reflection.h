@@ -2,7 +2,8 @@
 // Reflection JSON of a compiled fablet: everything the engine needs to
 // bind and run the kernels without reading OpenFL: uniforms with std140
 // offsets, materials, textures, varyings and record layouts, bindings,
-// and whether distance() or @nearest varyings are used.
+// whether distance() or @nearest varyings are used, and how far from the
+// surface distance() matters (distance_band.h).
 #include <nlohmann/json.hpp>
 
 #include "core/openfl/ast.h"

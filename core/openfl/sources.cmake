@@ -4,6 +4,7 @@ set(OPENFAB_OPENFL_SOURCES
   builtin_functions.cpp
   compiler.cpp
   diagnostics.cpp
+  distance_band.cpp
   fablet_cache.cpp
   glsl_text.cpp
   glsl_writer.cpp

@@ -110,11 +110,21 @@ TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
   const float tolerance = 0.25f * 0.4f;  // a quarter of the voxel
   std::vector<float> first;
   std::uint64_t displaced = 0;
-  for (std::size_t cacheBytes : {std::size_t(128) << 20, std::size_t(0)}) {
-    SCOPED_TRACE(cacheBytes);
-    DisplacedNearest nearest(phase, frame, cacheBytes);
+  // The normal cache, one that evicts everything, a distance band of
+  // 1.2 mm (voxels farther than it may get any point farther than it), and
+  // that band with a first step of 0.6 mm (voxels nearer than it may get
+  // any point that near).
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  const struct {
+    std::size_t cacheBytes;
+    Exactness exactness;
+  } cases[] = {{std::size_t(128) << 20, {}}, {0, {}}, {std::size_t(128) << 20, {1.2f, 0}}, {std::size_t(128) << 20, {1.2f, 0.6f}}};
+  for (const auto& [cacheBytes, exactness] : cases) {
+    const auto [band, enough] = exactness;
+    SCOPED_TRACE(std::to_string(cacheBytes) + " bytes, band " + std::to_string(band) + ", enough " + std::to_string(enough));
+    DisplacedNearest nearest(phase, frame, cacheBytes, exactness);
     std::vector<float> got;
-    int far = 0;
+    int far = 0, beyond = 0;
     for (std::size_t c = 0; c < chunks.size(); ++c) {
       nearest.prepare(chunks[c]);
       for (std::size_t i = 0; i < chunks[c].size(); ++i) {
@@ -122,17 +132,31 @@ TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
         const glm::vec3 p(frame.centreMm(v.x, 0), frame.centreMm(v.y, 1), frame.centreMm(v.z, 2));
         const float e = expected[c][i];
         const NearestPoint hit = nearest.query(v);
+        got.push_back(hit.distance);
+        far += e > 5;
+        if (hit.distance > band) {
+          ASSERT_GT(e, band - tolerance) << "voxel " << v.x << "," << v.y << "," << v.z;
+          ++beyond;
+          continue;
+        }
+        if (hit.distance < enough) {
+          ASSERT_GE(hit.distance, e - 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
+          ASSERT_NEAR(glm::length(hit.point - p), hit.distance, 1e-3f * (1 + e));
+          continue;
+        }
         ASSERT_GE(hit.distance, e - 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
         ASSERT_LE(hit.distance, e + tolerance + 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
         ASSERT_NEAR(glm::length(hit.point - p), hit.distance, 1e-3f * (1 + e));
-        far += e > 5;
-        got.push_back(hit.distance);
       }
     }
     EXPECT_GT(far, 30);  // the check covers points far from the surface
     if (cacheBytes == 0) {
       EXPECT_GT(nearest.patchesDisplaced(), displaced);  // evicted and displaced again
       EXPECT_EQ(got, first);                             // which changes nothing
+    }
+    if (band < kInf) {
+      EXPECT_GT(beyond, far);  // the deep and far voxels are beyond it
+      if (enough == 0) EXPECT_LT(nearest.patchesDisplaced(), displaced);  // and need fewer patches displaced
     }
     first = got;
     displaced = nearest.patchesDisplaced();

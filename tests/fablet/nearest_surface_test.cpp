@@ -126,12 +126,43 @@ TEST_P(NearestOnMesh, CellCandidatesGiveTheBruteForceDistanceOnTheVoxelLattice) 
   for (int x = lo.x; x <= hi.x; ++x) voxels.push_back({x, (lo.y + hi.y) / 2, (lo.z + hi.z) / 2});
   NearestCells cells(surface, frame);
   cells.prepare(voxels);
+  // With a band of 3 voxels, answers within it are the same; farther
+  // voxels may get any point farther than the band. With a first step of
+  // 1.5 voxels too, voxels nearer than it may get any point that near.
+  const float band = 3 * float(frame.voxelSizeMm.x), step = 1.5f * float(frame.voxelSizeMm.x);
+  NearestCells banded(surface, frame, {band, 0});
+  NearestCells stepped(surface, frame, {band, step});
+  banded.prepare(voxels);
+  stepped.prepare(voxels);
+  int within = 0, beyond = 0, near = 0;
   for (const glm::ivec3& v : voxels) {
+    SCOPED_TRACE(std::string(GetParam()) + " voxel " + std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z));
     const glm::vec3 p((glm::dvec3(v) + 0.5) * frame.voxelSizeMm);
     const float expected = bruteForce(m, p).distance;
-    ASSERT_NEAR(cells.query(v).distance, expected, 1e-4f * (1 + expected)) << GetParam() << " voxel " << v.x << "," << v.y << "," << v.z;
+    const float exact = cells.query(v).distance;
+    ASSERT_NEAR(exact, expected, 1e-4f * (1 + expected));
+    const float b = banded.query(v).distance;
+    const NearestPoint s = stepped.query(v);
+    if (expected <= band) {
+      ++within;
+      ASSERT_EQ(b, exact);
+      if (s.distance < step) {
+        ++near;
+        ASSERT_GE(s.distance, exact);  // a real surface point, if not the nearest
+        ASSERT_NEAR(glm::length(s.point - p), s.distance, 1e-4f);
+      } else {
+        ASSERT_EQ(s.distance, exact);
+      }
+    } else {
+      ++beyond;
+      ASSERT_GT(b, band);
+      ASSERT_GT(s.distance, band);
+    }
   }
   EXPECT_GT(cells.cellCount(), 50u);
+  EXPECT_GT(within, 20);
+  EXPECT_GT(near, 10);
+  EXPECT_GT(beyond, 200);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealMeshes, NearestOnMesh,
