@@ -103,13 +103,22 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
     displace(std::span(missing).subspan(i, std::min(kPatchesPerBatch, missing.size() - i)));
 
   // 3. Narrow each new cell by the displaced geometry, then its octants.
+  //    A point within the first step of every voxel settles them all.
   tbb::parallel_for(std::size_t(0), made.size(), [&](std::size_t k) {
     std::vector<NearestSurface::Candidate> list = std::move(flat[k]);
-    narrow(grid_.cellCentre(made[k]), grid_.cellRadius(), list);
+    const MicroHit centre = narrow(grid_.cellCentre(made[k]), grid_.cellRadius(), list);
     OctantGrid::Cell& cell = grid_.cell(made[k]);
     for (OctantGrid::Octant& o : cell.octants) {
+      if (centre.patch != ~0u && centre.distance + grid_.cellRadius() < exactness_.enough) {
+        o.settled = centre.point;
+        continue;
+      }
       o.candidates = list;
-      narrow(o.centre, grid_.octantRadius(), o.candidates);
+      const MicroHit near = narrow(o.centre, grid_.octantRadius(), o.candidates);
+      if (near.patch != ~0u && near.distance + grid_.octantRadius() < exactness_.enough) {
+        o.settled = near.point;
+        o.candidates = {};
+      }
     }
     cell.reach.clear();
     for (const OctantGrid::Octant& o : cell.octants)
@@ -127,19 +136,23 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   evict();
 }
 
-void DisplacedNearest::narrow(const glm::vec3& centre, float radius, std::vector<NearestSurface::Candidate>& list) const {
+MicroHit DisplacedNearest::narrow(const glm::vec3& centre, float radius,
+                                  std::vector<NearestSurface::Candidate>& list) const {
   // The displaced patches' own bounds from the centre, nearest first.
   for (NearestSurface::Candidate& c : list) c = {resident_[c.triangle]->lowerBound(centre), c.triangle, {}};
   std::sort(list.begin(), list.end());
   // The centre's distance d, then every patch that can be nearest to a
   // point within r of the centre: its bound from the centre is at most
   // d + 2r (and B + r for points within the band B).
+  // (A point nearer than the first step less the radius settles every
+  // point within the radius: no need to look further.)
   MicroHit best;
   best.distance = withSlack(exactness_.band + radius);
-  search(centre, centre, list, best);
+  search(centre, centre, list, best, exactness_.enough - radius);
   const float limit = withSlack(std::min(best.distance + 2.0f * radius, exactness_.band + radius));
   list.erase(std::find_if(list.begin(), list.end(), [&](const auto& c) { return c.distance > limit; }), list.end());
   list.shrink_to_fit();
+  return best;
 }
 
 void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
@@ -185,12 +198,12 @@ void DisplacedNearest::evict() {
 }
 
 void DisplacedNearest::search(const glm::vec3& p, const glm::vec3& centre,
-                              std::span<const NearestSurface::Candidate> list, MicroHit& best) const {
+                              std::span<const NearestSurface::Candidate> list, MicroHit& best, float enough) const {
   const float shift = glm::length(p - centre);
   for (const NearestSurface::Candidate& c : list) {
     // Sorted by their bound from the centre, which is 1-Lipschitz: no
     // later patch can come nearer.
-    if (c.distance - shift > withSlack(best.distance) - tolerance_ || best.distance < exactness_.enough) break;
+    if (c.distance - shift > withSlack(best.distance) - tolerance_ || best.distance < enough) break;
     resident_[c.triangle]->search(p, c.triangle, tolerance_, best);
   }
 }
@@ -202,14 +215,19 @@ void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint>
   for (int x = first.x - (first.x & (kChain - 1)); x < first.x + int(out.size()); ++x) {
     const glm::ivec3 v(x, first.y, first.z);
     const glm::vec3 p = grid_.voxelCentre(v);
+    const OctantGrid::Octant& o = grid_.octant(v);
+    if (o.settled) {
+      previous = {};
+      if (x >= first.x) out[x - first.x] = o.settledAt(p);
+      continue;
+    }
     MicroHit best;
     // Farther voxels need no point; the tolerance keeps the answers of
     // voxels just inside the band what they would be without it.
     best.distance = withSlack(exactness_.band) + tolerance_;
     if ((x & (kChain - 1)) != 0 && previous.patch != ~0u)
       resident_[previous.patch]->test(p, previous.patch, previous.micro, best);
-    const OctantGrid::Octant& o = grid_.octant(v);
-    search(p, o.centre, o.candidates, best);
+    search(p, o.centre, o.candidates, best, exactness_.enough);
     previous = best;
     if (x >= first.x) out[x - first.x] = best.patch == ~0u ? NearestPoint{} : resident_[best.patch]->resolve(best);
   }

@@ -38,7 +38,9 @@
 // B + R + b, and a cell with no flat patch that near displaces nothing.
 // A voxel farther than B gets no point (distance infinity). For a step
 // result, a voxel's search stops at the first point nearer than its first
-// step.
+// step, and an octant (or a whole cell) whose centre's nearest point is
+// within that step of all its voxels gives them that point: no lists, no
+// searches.
 //
 // Distances are exact to a quarter of a voxel (kTolerance): never below
 // the true distance, at most that much above it. Deep inside a rounded part a
@@ -83,12 +85,13 @@ class DisplacedNearest final : public NearestIndex {
   // Keeps of `list` (resident patches) those that can hold the nearest
   // point to a point within `radius` of `centre`, judged by their
   // displaced geometry, sorted by PatchGeometry::lowerBound from the centre.
-  void narrow(const glm::vec3& centre, float radius, std::vector<NearestSurface::Candidate>& list) const;
+  // Returns the centre's nearest point found on the way.
+  MicroHit narrow(const glm::vec3& centre, float radius, std::vector<NearestSurface::Candidate>& list) const;
   // The nearest micro triangle to p (within the tolerance) among the
   // patches of `list` (sorted by their bound from `centre`), improving
-  // `best`.
+  // `best`; or the first one found nearer than `enough`.
   void search(const glm::vec3& p, const glm::vec3& centre, std::span<const NearestSurface::Candidate> list,
-              MicroHit& best) const;
+              MicroHit& best, float enough) const;
   void evict();
 
   tessellate::SurfacePhase& phase_;

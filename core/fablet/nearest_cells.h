@@ -25,7 +25,9 @@
 // voxel there has its nearest triangle within B + R of c, so lists stop
 // at that radius, and a cell with nothing within it holds no voxel of the
 // band and needs no list at all. A step result needs no more than some
-// point nearer than its first step: a voxel's scan stops at the first.
+// point nearer than its first step: a voxel's scan stops at the first,
+// and an octant (or cell) whose centre's nearest point is that near all
+// its voxels gives them that point.
 //
 // The cells themselves, and their lifetime, are octant_grid.h's.
 #include <span>

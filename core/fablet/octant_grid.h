@@ -11,10 +11,12 @@
 // the print's height.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/fablet/nearest_surface.h"
@@ -29,6 +31,16 @@ class OctantGrid {
   struct Octant {
     glm::vec3 centre;
     std::vector<NearestSurface::Candidate> candidates;
+    // A surface point nearer than Exactness::enough to every voxel of the
+    // octant, which is then each one's answer (no candidates needed).
+    std::optional<glm::vec3> settled;
+    // The answer for voxel centre p when the octant is settled.
+    NearestPoint settledAt(const glm::vec3& p) const {
+      NearestPoint n;
+      n.point = *settled;
+      n.distance = glm::length(p - *settled);
+      return n;
+    }
   };
   struct Cell {
     Octant octants[8];

@@ -156,7 +156,9 @@ TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
     }
     if (band < kInf) {
       EXPECT_GT(beyond, far);  // the deep and far voxels are beyond it
-      if (enough == 0) EXPECT_LT(nearest.patchesDisplaced(), displaced);  // and need fewer patches displaced
+      if (enough == 0) {
+        EXPECT_LT(nearest.patchesDisplaced(), displaced);  // and need fewer patches displaced
+      }
     }
     first = got;
     displaced = nearest.patchesDisplaced();
