@@ -7,7 +7,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$(cd "${1:-$root/build}" && pwd)"
 "$root/bench/render/run.sh" "$build" 3 6 12
-"$root/bench/render/run_fablets.sh" "$build" 3 6
+"$root/bench/render/run_fablets.sh" "$build" 3 6 12
 "$build/bench/openfl/openfab_bench_openfl" --json "$root/bench/results/openfl.json"
 "$build/bench/stages/openfab_bench_stages" --benchmark_out="$root/bench/results/stages.json" --benchmark_out_format=json
 if [[ -x "$build/bench/studio/openfab_bench_studio" ]]; then

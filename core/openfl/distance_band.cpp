@@ -20,7 +20,20 @@ using nlohmann::json;
 json constant(double v) { return {{"const", v}}; }
 bool isConstant(const json& e, double v) { return e.contains("const") && e["const"].get<double>() == v; }
 
+// Expressions longer than this (as JSON text) are given up, so that code
+// like `a = a + a;` repeated cannot grow them exponentially.
+constexpr std::size_t kMaxExpressionChars = 2048;
+
+json build(const std::string& op, std::vector<json> args);
+
 json apply(const std::string& op, std::vector<json> args) {
+  for (const json& a : args)
+    if (a.is_null()) return nullptr;
+  json e = build(op, std::move(args));
+  return e.dump().size() > kMaxExpressionChars ? json(nullptr) : e;
+}
+
+json build(const std::string& op, std::vector<json> args) {
   bool folded = std::all_of(args.begin(), args.end(), [](const json& a) { return a.contains("const"); });
   if (folded) {
     std::vector<double> v;
@@ -85,6 +98,7 @@ Value uniformOnly(json e) {
   return v;
 }
 Value affine(json a, json b, Dep dep = Dep::Affine) {
+  if (a.is_null() || b.is_null()) return {Dep::Raw};
   Value v{dep};
   v.a = std::move(a);
   v.b = std::move(b);
@@ -94,6 +108,9 @@ bool isUniformOnly(const Value& v) { return v.dep == Dep::Free && !v.expr.is_nul
 bool isDistanceShaped(const Value& v) { return v.dep == Dep::Affine || v.dep == Dep::AbsAffine; }
 
 Value flat(std::vector<json> thresholds, bool steps) {
+  // A threshold given up (too long) leaves nothing to bound.
+  for (const json& t : thresholds)
+    if (t.is_null()) return raw();
   std::sort(thresholds.begin(), thresholds.end(), [](const json& x, const json& y) { return x.dump() < y.dump(); });
   thresholds.erase(std::unique(thresholds.begin(), thresholds.end()), thresholds.end());
   Value v{Dep::Flat};
@@ -148,6 +165,8 @@ struct Frame {
   std::map<std::string, Value> vars;
   Value entryControl;  // the conditions the frame's code runs under
 };
+
+struct GiveUp {};
 
 class Interpreter {
  public:
@@ -443,6 +462,9 @@ class Interpreter {
   // Returns whether the statement may leave its block early (return,
   // break, continue): what follows then runs under its conditions.
   bool stmt(const Stmt& s) {
+    // Loops are iterated to a fixed point, nested loops multiply: past a
+    // budget the analysis gives up (no band) rather than take long.
+    if (++steps_ > kMaxSteps) throw GiveUp{};
     switch (s.kind) {
       case StmtKind::Block: {
         pushScope();
@@ -533,7 +555,9 @@ class Interpreter {
     return true;
   }
 
+  static constexpr std::uint64_t kMaxSteps = 200000;
   const FabletDecl& fablet_;
+  std::uint64_t steps_ = 0;
   std::uint64_t versions_ = 0;
   std::vector<Frame> scopes_;
   Value control_;
@@ -581,7 +605,12 @@ std::optional<double> evaluate(const json& e, const json& reflection, std::span<
 
 json distanceBand(const FabletDecl& fablet) {
   if (!fablet.volume.present || !fablet.volume.uses.distance) return nullptr;
-  Value v = Interpreter(fablet).volume();
+  Value v;
+  try {
+    v = Interpreter(fablet).volume();
+  } catch (const GiveUp&) {
+    return nullptr;
+  }
   if (v.dep == Dep::Free) return {{"thresholds", json::array()}, {"steps", true}};
   if (v.dep != Dep::Flat) return nullptr;
   return {{"thresholds", v.thresholds}, {"steps", v.steps}};

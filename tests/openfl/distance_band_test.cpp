@@ -127,6 +127,21 @@ TEST(DistanceBand, IsUnboundedWhereTheAnalysisCannotFollow) {
   EXPECT_TRUE(postcard.reflection.at("distance_band").is_null());
 }
 
+TEST(DistanceBand, GivesUpQuicklyOnCodeThatWouldGrowIt) {
+  // Doubling an expression 40 times would make 2^40 nodes.
+  std::string doubling = "float s = k;\n";
+  for (int i = 0; i < 40; ++i) doubling += "s = s + s;\n";
+  EXPECT_FALSE(hasBand(volumeFablet(doubling + "if (distance(p) > -s) mc.Set(a, 1); return mc;"), kValues));
+  // Six nested loops, each iterated to a fixed point.
+  std::string nested, close;
+  for (int i = 0; i < 6; ++i) {
+    nested += "for (int i" + std::to_string(i) + " = 0; i" + std::to_string(i) + " < 3; ++i" + std::to_string(i) + ") {\n";
+    close += "}\n";
+  }
+  const std::string body = nested + "if (distance(p) > -k) mc.Add(a, 0.01);\n" + close + "return mc;";
+  EXPECT_DOUBLE_EQ(boundOf(volumeFablet(body), kValues), 0.75);
+}
+
 TEST(DistanceBand, ABoundThatIsNotFiniteIsUnbounded) {
   // d k > -1 crosses at d = -1 / k: nowhere for k = 0.
   const std::string source = volumeFablet("if (distance(p) * k > -1.0) mc.Set(a, 1); return mc;");
