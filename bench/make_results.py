@@ -30,6 +30,9 @@ def cpu():
 
 # Thesis Table 7.1 (one 2.0 GHz processor, 1.5 GB budget): voxels per second.
 THESIS = {"3-inch rhino": 0.12e9 / (7 * 60), "6-inch marble table": 1.2e9 / (25 * 60)}
+# Our workload standing in for each (the displaced, textured armadillo for
+# the rhino), compared at the thesis's size.
+THESIS_ROWS = {("fablet_Spikes_png", 3): "3-inch rhino", ("world_marble-table", 6): "6-inch marble table"}
 
 lines = [
     "# Benchmark results",
@@ -39,21 +42,24 @@ lines = [
     "",
     "## Renders (the columns of the thesis's Table 7.1)",
     "",
-    "| workload | size | voxels | first slice | mean per slice | total | voxels/s | peak RSS |",
-    "|---|---|---|---|---|---|---|---|",
+    "| workload | size | voxels | first slice | mean per slice | total | voxels/s | peak RSS | vs thesis |",
+    "|---|---|---|---|---|---|---|---|---|",
 ]
 runs = []
 for name in ("render.json", "fablet.json"):
     report = load(name)
     if report:
         runs += report["runs"]
+runs.sort(key=lambda r: (r["benchmark"], r["height_in"]))
 for r in runs:
     per_slice = r.get("mean_seconds_per_slice")
+    thesis = THESIS_ROWS.get((r["benchmark"], r["height_in"]))
     lines.append(
-        "| {} | {:g} in | {:.3g} G | {:.2f} s | {} | {:.1f} s | {:.1f} M | {} MB |".format(
+        "| {} | {:g} in | {:.3g} G | {:.2f} s | {} | {:.1f} s | {:.1f} M | {} MB | {} |".format(
             r["benchmark"], r["height_in"], r["voxels"] / 1e9, r["first_slice_seconds"],
             f"{per_slice * 1000:.0f} ms" if per_slice else "n/a", r["wall_seconds"],
-            r["voxels_per_second"] / 1e6, r["peak_rss_bytes"] >> 20))
+            r["voxels_per_second"] / 1e6, r["peak_rss_bytes"] >> 20,
+            f"{r['voxels_per_second'] / THESIS[thesis]:.0f}x the {thesis}" if thesis else ""))
 lines += ["", "Thesis, for comparison: " + ", ".join(
     f"{k} {v / 1e6:.2f} M voxels/s" for k, v in THESIS.items()) + " (target: 100 times these).", ""]
 
