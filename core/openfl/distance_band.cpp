@@ -1,5 +1,7 @@
 #include "core/openfl/distance_band.h"
 
+#include "core/openfl/band_expression.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -14,47 +16,8 @@ namespace openfab::openfl {
 namespace {
 
 using nlohmann::json;
-
-// ---- Uniform-only expressions, folded where both sides are constants.
-
-json constant(double v) { return {{"const", v}}; }
-bool isConstant(const json& e, double v) { return e.contains("const") && e["const"].get<double>() == v; }
-
-// Expressions longer than this (as JSON text) are given up, so that code
-// like `a = a + a;` repeated cannot grow them exponentially.
-constexpr std::size_t kMaxExpressionChars = 2048;
-
-json build(const std::string& op, std::vector<json> args);
-
-json apply(const std::string& op, std::vector<json> args) {
-  for (const json& a : args)
-    if (a.is_null()) return nullptr;
-  json e = build(op, std::move(args));
-  return e.dump().size() > kMaxExpressionChars ? json(nullptr) : e;
-}
-
-json build(const std::string& op, std::vector<json> args) {
-  bool folded = std::all_of(args.begin(), args.end(), [](const json& a) { return a.contains("const"); });
-  if (folded) {
-    std::vector<double> v;
-    for (const json& a : args) v.push_back(a["const"].get<double>());
-    if (op == "neg") return constant(-v[0]);
-    if (op == "abs") return constant(std::abs(v[0]));
-    if (op == "add") return constant(v[0] + v[1]);
-    if (op == "sub") return constant(v[0] - v[1]);
-    if (op == "mul") return constant(v[0] * v[1]);
-    if (op == "min") return constant(std::min(v[0], v[1]));
-    if (op == "max") return constant(std::max(v[0], v[1]));
-    if (op == "div" && v[1] != 0) return constant(v[0] / v[1]);
-  }
-  if ((op == "add" || op == "sub") && isConstant(args[1], 0)) return args[0];
-  if (op == "add" && isConstant(args[0], 0)) return args[1];
-  if (op == "sub" && isConstant(args[0], 0)) return apply("neg", {args[1]});
-  if ((op == "mul" || op == "div") && isConstant(args[1], 1)) return args[0];
-  if (op == "mul" && isConstant(args[0], 1)) return args[1];
-  if (op == "neg" && args[0].value("op", "") == "neg") return args[0]["args"][0];
-  return {{"op", op}, {"args", std::move(args)}};
-}
+using band::apply;
+using band::constant;
 
 // ---- What a value is, as a function of the distance d.
 
@@ -91,15 +54,20 @@ bool sameKind(Value a, Value b) {
   return a == b;
 }
 
-Value raw() { return {Dep::Raw}; }
+Value ofKind(Dep dep) {
+  Value v;
+  v.dep = dep;
+  return v;
+}
+Value raw() { return ofKind(Dep::Raw); }
 Value uniformOnly(json e) {
   Value v;
   v.expr = std::move(e);
   return v;
 }
 Value affine(json a, json b, Dep dep = Dep::Affine) {
-  if (a.is_null() || b.is_null()) return {Dep::Raw};
-  Value v{dep};
+  if (a.is_null() || b.is_null()) return raw();
+  Value v = ofKind(dep);
   v.a = std::move(a);
   v.b = std::move(b);
   return v;
@@ -113,7 +81,7 @@ Value flat(std::vector<json> thresholds, bool steps) {
     if (t.is_null()) return raw();
   std::sort(thresholds.begin(), thresholds.end(), [](const json& x, const json& y) { return x.dump() < y.dump(); });
   thresholds.erase(std::unique(thresholds.begin(), thresholds.end()), thresholds.end());
-  Value v{Dep::Flat};
+  Value v = ofKind(Dep::Flat);
   v.thresholds = std::move(thresholds);
   v.steps = steps;
   return v;
@@ -566,38 +534,21 @@ class Interpreter {
   int depth_ = 0;
 };
 
-std::optional<double> evaluate(const json& e, const json& reflection, std::span<const std::uint8_t> uniforms) {
-  if (e.contains("const")) return e["const"].get<double>();
-  if (e.contains("uniform")) {
-    for (const json& u : reflection.at("uniforms")) {
-      if (u.at("name") != e["uniform"]) continue;
-      const std::size_t offset = u.at("offset");
-      if (offset + 4 > uniforms.size()) return std::nullopt;
-      std::uint32_t word;
-      std::memcpy(&word, uniforms.data() + offset, 4);
-      const std::string type = u.at("type");
-      if (type == "float") return std::bit_cast<float>(word);
-      if (type == "int") return std::bit_cast<std::int32_t>(word);
-      if (type == "uint") return word;
-      return std::nullopt;
-    }
+// The value of uniform `name` in the bound buffer, as reflection lays it out.
+std::optional<double> uniformValue(const std::string& name, const json& reflection,
+                                   std::span<const std::uint8_t> uniforms) {
+  for (const json& u : reflection.at("uniforms")) {
+    if (u.at("name") != name) continue;
+    const std::size_t offset = u.at("offset");
+    if (offset + 4 > uniforms.size()) return std::nullopt;
+    std::uint32_t word;
+    std::memcpy(&word, uniforms.data() + offset, 4);
+    const std::string type = u.at("type");
+    if (type == "float") return std::bit_cast<float>(word);
+    if (type == "int") return std::bit_cast<std::int32_t>(word);
+    if (type == "uint") return word;
     return std::nullopt;
   }
-  std::vector<double> v;
-  for (const json& a : e.at("args")) {
-    std::optional<double> x = evaluate(a, reflection, uniforms);
-    if (!x) return std::nullopt;
-    v.push_back(*x);
-  }
-  const std::string op = e.at("op");
-  if (op == "neg") return -v[0];
-  if (op == "abs") return std::abs(v[0]);
-  if (op == "add") return v[0] + v[1];
-  if (op == "sub") return v[0] - v[1];
-  if (op == "mul") return v[0] * v[1];
-  if (op == "div") return v[0] / v[1];
-  if (op == "min") return std::min(v[0], v[1]);
-  if (op == "max") return std::max(v[0], v[1]);
   return std::nullopt;
 }
 
@@ -624,7 +575,8 @@ std::optional<DistanceNeeds> evaluateDistanceBand(const json& reflection, std::s
   DistanceNeeds needs;
   double nearest = std::numeric_limits<double>::infinity();
   for (const json& t : band.at("thresholds")) {
-    std::optional<double> x = evaluate(t, reflection, uniforms);
+    std::optional<double> x =
+        band::evaluate(t, [&](const std::string& name) { return uniformValue(name, reflection, uniforms); });
     if (!x || !std::isfinite(*x)) return std::nullopt;
     needs.band = std::max(needs.band, -*x);
     if (*x <= 0) nearest = std::min(nearest, -*x);

@@ -1,6 +1,7 @@
 # The openfab_openfl sources, shared with the fuzzer's separate clang build
 # (tests/fuzz), which compiles them with coverage instrumentation.
 set(OPENFAB_OPENFL_SOURCES
+  band_expression.cpp
   builtin_functions.cpp
   compiler.cpp
   diagnostics.cpp
