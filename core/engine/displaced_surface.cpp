@@ -32,7 +32,6 @@ DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel:
     for (int c = 0; c < 3; ++c) b.extend(frames.corner(t, c));
     firstLayer_[t] = reachableLayers(b.lo, b.hi).first;
   }
-  box_ = displacedBox();
   order_.resize(T);
   std::iota(order_.begin(), order_.end(), 0u);
   std::stable_sort(order_.begin(), order_.end(), [&](auto a, auto b) { return firstLayer_[a] < firstLayer_[b]; });
@@ -186,6 +185,16 @@ void DisplacedSurface::forEachTriangleFromAbove(const std::function<bool(const g
         return false;
       },
       visit);
+}
+
+geometry::Box3 DisplacedSurface::reach() const {
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  geometry::Box3 box;
+  for (std::uint32_t t = 0; t < frames.triangleCount(); ++t)
+    for (int c = 0; c < 3; ++c) box.extend(frames.corner(t, c));
+  box.lo -= glm::dvec3(bound_);
+  box.hi += glm::dvec3(bound_);
+  return box;
 }
 
 geometry::Box3 DisplacedSurface::displacedBox() const {

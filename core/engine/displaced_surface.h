@@ -31,11 +31,14 @@ class DisplacedSurface {
   DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame, const CancelToken* cancel = nullptr,
                    std::size_t cacheBytes = std::size_t(64) << 20);
 
+  // Where the displaced surface can be (mm): the base surface's box grown
+  // by the bound. Costs nothing.
+  geometry::Box3 reach() const;
   // The box of the displaced surface itself (mm), so slice counts and
   // build-volume checks match what is printed rather than the conservative
   // bound. Only the patches that can reach the box's faces are displaced
-  // to find it.
-  const geometry::Box3& box() const { return box_; }
+  // to find it, which for a large flat part still takes seconds.
+  geometry::Box3 displacedBox() const;
 
   // The displaced micro triangles that can cut layers [first, last]. Calls
   // come in increasing, non-overlapping layer order; the result is valid
@@ -73,7 +76,6 @@ class DisplacedSurface {
   // at a time.
   void displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,
                          const std::function<void(TriangleBatch)>& visit) const;
-  geometry::Box3 displacedBox() const;
   // Every patch of the surface with its base box.
   struct BasePatch {
     tessellate::Patch patch;
@@ -86,7 +88,6 @@ class DisplacedSurface {
   const CancelToken* cancel_;
   std::size_t cacheBytes_;
   double bound_;
-  geometry::Box3 box_;
   double patchEdge_;
   std::vector<std::uint32_t> order_;  // base triangles by first reachable layer
   std::vector<int> firstLayer_;       // of each base triangle

@@ -16,12 +16,27 @@ bool displaces(const PlacedObject& p) {
   return surface && surface->bound() > 0;
 }
 
+bool contains(const geometry::Box3& outer, const geometry::Box3& inner) {
+  for (int a = 0; a < 3; ++a)
+    if (inner.lo[a] < outer.lo[a] || inner.hi[a] > outer.hi[a]) return false;
+  return !outer.empty();
+}
+
 // Places a part whose surface phase displaces it: the displaced surface
-// must stay inside the build volume, as the mesh itself must.
-void placeDisplaced(const world::FabWorld& world, const voxel::VoxelFrame& frame, PlacedObject& p,
-                    const CancelToken* cancel) {
+// must stay inside the build volume, as the mesh itself must. Its exact
+// box (DisplacedSurface::displacedBox) is needed only where it can change
+// the print's extent or that check: when what the surface can reach lies
+// inside the build volume and inside `others` (the box of the undisplaced
+// parts; an insect in its block of amber), the reach stands in for it and
+// the exact box is never computed (seconds for a flat part at 12 inches).
+void placeDisplaced(const world::FabWorld& world, const voxel::VoxelFrame& frame, const geometry::Box3& others,
+                    PlacedObject& p, const CancelToken* cancel) {
   p.displaced = std::make_unique<DisplacedSurface>(*p.stage->surfacePhase(), frame, cancel);
-  const geometry::Box3& box = p.displaced->box();
+  const geometry::Box3 reach = p.displaced->reach();
+  geometry::Box3 volume;
+  volume.extend(glm::dvec3(0));
+  volume.extend(glm::dvec3(world.printer.buildVolumeMm[0], world.printer.buildVolumeMm[1], world.printer.buildVolumeMm[2]));
+  const geometry::Box3 box = contains(others, reach) && contains(volume, reach) ? reach : p.displaced->displacedBox();
   for (int a = 0; a < 3; ++a) {
     const double eps = 1e-9 * world.printer.buildVolumeMm[a];
     if (box.lo[a] < -eps || box.hi[a] > world.printer.buildVolumeMm[a] + eps) {
@@ -59,7 +74,8 @@ void placePart(const world::FabWorld& world, const voxel::VoxelFrame& frame,
 
 }  // namespace
 
-void PlacedObject::setBounds(const geometry::Box3& box, const voxel::VoxelFrame& frame, const world::Printer& printer) {
+void PlacedObject::setBounds(const geometry::Box3& b, const voxel::VoxelFrame& frame, const world::Printer& printer) {
+  box = b;
   // Voxels whose centres can be inside: centres within the box, and within
   // the build volume (a displaced surface may reach past it).
   auto lo = [&](int a) {
@@ -125,8 +141,11 @@ std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel
     if (!displaces(placed[k])) placePart(world, frame, parts[k].triangles, placed[k]);
   });
   // Displaced parts run their surface phase on the device, one at a time.
+  geometry::Box3 undisplaced;
+  for (const auto& p : placed)
+    if (!displaces(p)) undisplaced.extend(p.box);
   for (auto& p : placed)
-    if (displaces(p)) placeDisplaced(world, frame, p, cancel);
+    if (displaces(p)) placeDisplaced(world, frame, undisplaced, p, cancel);
   std::stable_sort(placed.begin(), placed.end(), [](const auto& a, const auto& b) { return a.priority > b.priority; });
   return placed;
 }

@@ -29,13 +29,14 @@ struct PlacedObject {
   int objectIndex = 0;  // into FabWorld::objects
   int priority = 0;
   std::vector<voxel::FixedTriangle> triangles;  // sorted by firstLayer; empty when displaced
-  VoxelBounds bounds;                           // grown by the displacement bound
+  geometry::Box3 box;    // mm: of the mesh, or of what the displaced surface can reach (placeObjects)
+  VoxelBounds bounds;    // the voxels of the build volume within `box`
   std::unique_ptr<VolumeStage> stage;
   // Set when the stage's surface phase displaces the surface: the micro
   // triangles are then made slab by slab instead of `triangles`.
   std::unique_ptr<DisplacedSurface> displaced;
   std::size_t bytes() const { return triangles.capacity() * sizeof(voxel::FixedTriangle); }
-  // Voxels of the build volume the object can reach.
+  // Sets `box` and the voxels of the build volume within it.
   void setBounds(const geometry::Box3& box, const voxel::VoxelFrame& frame, const world::Printer& printer);
 };
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 
@@ -221,6 +222,29 @@ world::FabWorld amber(bool withInsect, bool withAmber) {
   }
   if (withAmber) testing::addObject(w, "amber", testing::boxMesh({10, 10, 0}, {50, 50, 24}), 1);
   return w;
+}
+
+TEST(Displacement, AnInsectInsideItsAmberSkipsTheExactBoxPass) {
+  // Inside the block, what the insect can reach decides nothing: its
+  // bounds are that reach, and the print's extent is the block's. Alone,
+  // its box is the exact one of the displaced surface, inside the reach.
+  auto placed = [](const world::FabWorld& w) {
+    return engine::placeObjects(w, engine::frameOf(w.printer), runtime()->stageFactory());
+  };
+  const world::FabWorld both = amber(true, true), alone = amber(true, false), block = amber(false, true);
+  const auto inBlock = placed(both), onItsOwn = placed(alone), blockOnly = placed(block);
+  ASSERT_EQ(inBlock[0].name, "insect");
+  const geometry::Box3 reach = inBlock[0].displaced->reach();
+  EXPECT_EQ(inBlock[0].box.lo, reach.lo);
+  EXPECT_EQ(inBlock[0].box.hi, reach.hi);
+  const engine::VoxelBounds extent = engine::printExtent(inBlock).voxels, blockExtent = engine::printExtent(blockOnly).voxels;
+  EXPECT_EQ(std::tie(extent.colLo, extent.colHi, extent.rowLo, extent.rowHi, extent.layerHi),
+            std::tie(blockExtent.colLo, blockExtent.colHi, blockExtent.rowLo, blockExtent.rowHi, blockExtent.layerHi));
+  const geometry::Box3 exact = onItsOwn[0].box;
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_GT(exact.lo[a], reach.lo[a]);
+    EXPECT_LT(exact.hi[a], reach.hi[a]);
+  }
 }
 
 TEST(Displacement, TheInsectInAmberKeepsItsDisplacedShapeByPriority) {
