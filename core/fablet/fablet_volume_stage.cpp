@@ -74,8 +74,8 @@ void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piec
   const std::uint32_t stride = kernel_->elementWords("nearest");
   std::uint32_t* records = kernel_->words("nearest").data();
   std::vector<NearestPoint> hits(piece.x1 - piece.x0);
-  nearest_->queryRun({slab.originColumn + piece.x0, slab.originRow + span.row, slab.firstLayer + span.layer}, hits);
   const int y = slab.originRow + span.row, z = slab.firstLayer + span.layer;
+  nearest_->queryRun({slab.originColumn + piece.x0, y, z}, hits);
   for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
     NearestPoint hit = hits[x - piece.x0];
     if (hit.distance > use_.exactness.band) {
