@@ -85,6 +85,11 @@ TEST(DistanceBand, FollowsAffineValuesRampsAndHelpers) {
                    0.75);
   // A choice between two values of the same kind still depends on it.
   EXPECT_DOUBLE_EQ(boundOf(volumeFablet("mc.Set(a, distance(p) > -k ? p.x : p.y); return mc;"), kValues), 0.75);
+  // A per-voxel threshold, once the distance is clamped first.
+  EXPECT_DOUBLE_EQ(boundOf(volumeFablet("float d = clamp(distance(p), -3.0, 0.0);\n"
+                                        "if (d < k * perlin(p)) mc.Set(a, 1); return mc;"),
+                           kValues),
+                   3.0);
   // An early return under the condition.
   EXPECT_DOUBLE_EQ(boundOf(volumeFablet("if (distance(p) < -k) return mc; mc.Set(a, 1); return mc;"), kValues), 0.75);
   // Only depths count: the voxels the volume phase runs on are inside.
