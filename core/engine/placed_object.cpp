@@ -16,12 +16,6 @@ bool displaces(const PlacedObject& p) {
   return surface && surface->bound() > 0;
 }
 
-bool contains(const geometry::Box3& outer, const geometry::Box3& inner) {
-  for (int a = 0; a < 3; ++a)
-    if (inner.lo[a] < outer.lo[a] || inner.hi[a] > outer.hi[a]) return false;
-  return !outer.empty();
-}
-
 // Places a part whose surface phase displaces it: the displaced surface
 // must stay inside the build volume, as the mesh itself must. Its exact
 // box (DisplacedSurface::displacedBox) is needed only where it can change
@@ -36,7 +30,7 @@ void placeDisplaced(const world::FabWorld& world, const voxel::VoxelFrame& frame
   geometry::Box3 volume;
   volume.extend(glm::dvec3(0));
   volume.extend(glm::dvec3(world.printer.buildVolumeMm[0], world.printer.buildVolumeMm[1], world.printer.buildVolumeMm[2]));
-  const geometry::Box3 box = contains(others, reach) && contains(volume, reach) ? reach : p.displaced->displacedBox();
+  const geometry::Box3 box = others.contains(reach) && volume.contains(reach) ? reach : p.displaced->displacedBox();
   for (int a = 0; a < 3; ++a) {
     const double eps = 1e-9 * world.printer.buildVolumeMm[a];
     if (box.lo[a] < -eps || box.hi[a] > world.printer.buildVolumeMm[a] + eps) {

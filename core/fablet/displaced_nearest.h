@@ -66,10 +66,12 @@ namespace openfab::fablet {
 
 class DisplacedNearest final : public NearestIndex {
  public:
+  static constexpr std::size_t kDefaultCacheBytes = std::size_t(256) << 20;
+
   // `phase` displaces the surface (its bound must be positive); it is
   // called from prepare() only, on the caller's thread.
   DisplacedNearest(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
-                   std::size_t cacheBytes = std::size_t(256) << 20, Exactness exactness = {});
+                   std::size_t cacheBytes = kDefaultCacheBytes, Exactness exactness = {});
 
   void prepare(std::span<const glm::ivec3> voxels) override;
   void queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const override;

@@ -15,9 +15,6 @@ namespace {
 // Voxels per group of nearest queries (see runChunk).
 constexpr std::size_t kNearestGroup = std::size_t(1) << 15;
 
-// The cache of displaced patches for nearest queries (displaced_nearest.h).
-constexpr std::size_t kDisplacedCacheBytes = std::size_t(256) << 20;
-
 // The distance a voxel beyond the band reads: farther than the band by a
 // margin no float rounding of the fablet's thresholds comes near.
 float beyondBand(float band) { return 2 * band + 1.0f; }
@@ -34,7 +31,7 @@ FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixture
   // The engine voxelizes the displaced surface when the bound is positive
   // (engine/placed_object.cpp); distances must measure to that surface.
   if (displacement_ && displacement_->bound() > 0)
-    nearest_ = std::make_unique<DisplacedNearest>(*displacement_, frame_, kDisplacedCacheBytes, use_.exactness);
+    nearest_ = std::make_unique<DisplacedNearest>(*displacement_, frame_, DisplacedNearest::kDefaultCacheBytes, use_.exactness);
   else
     nearest_ = std::make_unique<NearestCells>(*surface_, frame_, use_.exactness);
 }

@@ -18,6 +18,11 @@ struct Box3 {
   void extend(const glm::dvec3& p);
   void extend(const Box3& b);
   glm::dvec3 size() const { return empty() ? glm::dvec3(0) : hi - lo; }
+  // Whether `b` lies inside this box (faces included).
+  bool contains(const Box3& b) const {
+    return !empty() && b.lo.x >= lo.x && b.lo.y >= lo.y && b.lo.z >= lo.z && b.hi.x <= hi.x && b.hi.y <= hi.y &&
+           b.hi.z <= hi.z;
+  }
 };
 
 // A per-corner attribute of the surface (texture coordinates, face tags,
