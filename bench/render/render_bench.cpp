@@ -82,6 +82,9 @@ int main(int argc, char** argv) {
   double liftMm = 0;
   app.add_option("--lift-mm", liftMm, "Raise the armadillo off the plate (room for a displacement below it)");
   app.add_option("--world", worldFile, "A fab world to render instead of the armadillo, scaled to --height-in along its longest side");
+  std::pair<int, int> slices1{0, 0};
+  app.add_option("--slices", slices1, "Render only slices A..B (1-based, inclusive), to profile one height of a large print")
+      ->delimiter(':');
   CLI11_PARSE(app, argc, argv);
 
   using namespace openfab;
@@ -104,6 +107,7 @@ int main(int argc, char** argv) {
   // The fablet is compiled in memory, so compile time is part of the
   // measured start-up (and of the time to the first slice).
   options.stages = std::make_shared<fablet::FabletRuntime>()->stageFactory();
+  if (slices1.first > 0) options.layers = std::pair{slices1.first - 1, slices1.second - 1};
   int slices = 0;
   options.progress = [&](const engine::Progress& p) { slices = p.layersTotal; };
   MemoryLedger ledger;
