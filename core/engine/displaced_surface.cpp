@@ -11,12 +11,8 @@
 namespace openfab::engine {
 namespace {
 
-// Patches displaced together outside the stream (box, support map).
+// Patches displaced per call of the surface phase.
 constexpr std::size_t kPatchesPerBatch = 256;
-
-// Frees a vector's memory. (`v = {}` would assign an empty initializer
-// list and keep the capacity, which the cache counts as freed.)
-void release(std::vector<voxel::FixedTriangle>& v) { std::vector<voxel::FixedTriangle>().swap(v); }
 
 }  // namespace
 
@@ -57,7 +53,7 @@ void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patche
   });
 }
 
-const std::vector<voxel::FixedTriangle>& DisplacedSurface::trianglesFor(int first, int last) {
+const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int first, int last) {
   const tessellate::SurfaceFrames& frames = phase_.frames();
   std::vector<tessellate::Patch> patches;
   while (next_ < order_.size() && firstLayer_[order_[next_]] <= last) {
@@ -74,7 +70,7 @@ const std::vector<voxel::FixedTriangle>& DisplacedSurface::trianglesFor(int firs
   }
   std::erase_if(active_, [&](const ActivePatch& a) {
     if (a.lastLayer >= first) return false;
-    cachedBytes_ -= a.triangles.capacity() * sizeof(voxel::FixedTriangle);
+    cachedBytes_ -= a.micro.bytes();
     return true;
   });
 
@@ -82,49 +78,48 @@ const std::vector<voxel::FixedTriangle>& DisplacedSurface::trianglesFor(int firs
   for (ActivePatch& a : active_)
     if (a.firstLayer <= last && !a.cached) todo.push_back(&a);
   std::vector<tessellate::Patch> work;
-  std::vector<std::vector<std::array<glm::dvec3, 3>>> displaced;
+  tessellate::DisplacedPatches displaced;
   for (std::size_t first = 0; first < todo.size(); first += kPatchesPerBatch) {
     const std::size_t count = std::min(kPatchesPerBatch, todo.size() - first);
     work.resize(count);
     for (std::size_t k = 0; k < count; ++k) work[k] = todo[first + k]->patch;
-    displacePatches(work, displaced);
+    tessellate::displacePatches(phase_, work, displaced);
+    clamped_ += displaced.clamped;
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
-      auto& tris = todo[first + k]->triangles;
-      tris.clear();
-      for (const auto& m : displaced[k])
-        if (auto f = voxel::FixedTriangle::make(m[0], m[1], m[2], frame_)) tris.push_back(*f);
-      tris.shrink_to_fit();
+      todo[first + k]->micro = voxel::FixedMesh(displaced.positions, displaced.firstPoint[k],
+                                                displaced.firstPoint[k + 1] - displaced.firstPoint[k],
+                                                displaced.micro[k].triangles, frame_);
       todo[first + k]->cached = true;
     });
-    for (std::size_t k = 0; k < count; ++k) cachedBytes_ += todo[first + k]->triangles.capacity() * sizeof(voxel::FixedTriangle);
+    for (std::size_t k = 0; k < count; ++k) cachedBytes_ += todo[first + k]->micro.bytes();
   }
 
-  slab_.clear();
-  for (const ActivePatch& a : active_) {
-    if (a.firstLayer > last) continue;
-    for (const voxel::FixedTriangle& f : a.triangles)
-      if (f.lastLayer >= first && f.firstLayer <= last) slab_.push_back(f);
-  }
+  pieces_.clear();
+  for (const ActivePatch& a : active_)
+    if (a.firstLayer <= last && a.micro.firstLayer() <= last && a.micro.lastLayer() >= first) pieces_.push_back(&a.micro);
+  return pieces_;
+}
 
-  // Entries the next slab may need stay, up to the cap; the oldest go
+void DisplacedSurface::finishBand(int last) {
+  pieces_.clear();
+  // Entries the next band may need stay, up to the cap; the oldest go
   // first. Everything else is finished with.
   std::vector<ActivePatch*> kept;
   for (ActivePatch& a : active_)
     if (a.cached && a.lastLayer > last) kept.push_back(&a);
   for (ActivePatch& a : active_)
     if (a.cached && a.lastLayer <= last) {
-      cachedBytes_ -= a.triangles.capacity() * sizeof(voxel::FixedTriangle);
-      release(a.triangles);
+      cachedBytes_ -= a.micro.bytes();
+      a.micro = {};
       a.cached = false;
     }
   std::sort(kept.begin(), kept.end(), [](auto* a, auto* b) { return a->admitted < b->admitted; });
   for (ActivePatch* a : kept) {
     if (cachedBytes_ <= cacheBytes_) break;
-    cachedBytes_ -= a->triangles.capacity() * sizeof(voxel::FixedTriangle);
-    release(a->triangles);
+    cachedBytes_ -= a->micro.bytes();
+    a->micro = {};
     a->cached = false;
   }
-  return slab_;
 }
 
 void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,

@@ -3,12 +3,15 @@
 // (thesis §6.1 "Tessellate shape", "Surface fablet phase"): base triangles
 // enter in order of their lowest reachable layer, are cut into patches,
 // and each patch is tessellated into micropolygons, displaced by the
-// surface phase and snapped for voxelization when the stream first reaches
-// it. Patches that straddle the end of a band of layers are cached for the
-// next band; the rest are dropped once the stream has passed them, so
-// memory follows the print's cross-section, not the object's size. A fixed cap bounds the
-// cache: beyond it the oldest entries are evicted and recomputed if a
-// later slab needs them again.
+// surface phase and snapped for voxelization (voxel::FixedMesh, keeping
+// only micro triangles that cut a layer centre) when the stream first
+// reaches it. Patches that straddle the end of a band of layers are cached
+// for the next band; the rest are dropped once the stream has passed them,
+// so memory follows the print's cross-section, not the object's size. A
+// fixed cap bounds the cache between bands: beyond it the oldest entries
+// are evicted and recomputed if a later band needs them again. What a band
+// needs stays whatever the cap: through the wings of the 12-inch insect in
+// amber that is about 250 MB (600 MB as separate triangles, plus a copy).
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -20,7 +23,7 @@
 #include "core/geometry/triangle_mesh.h"
 #include "core/tessellate/micro_patch.h"
 #include "core/tessellate/surface_phase.h"
-#include "core/voxel/fixed_triangle.h"
+#include "core/voxel/fixed_mesh.h"
 
 namespace openfab::engine {
 
@@ -40,10 +43,15 @@ class DisplacedSurface {
   // to find it, which for a large flat part still takes seconds.
   geometry::Box3 displacedBox() const;
 
-  // The displaced micro triangles that can cut layers [first, last]. Calls
-  // come in increasing, non-overlapping layer order; the result is valid
-  // until the next call.
-  const std::vector<voxel::FixedTriangle>& trianglesFor(int first, int last);
+  // The displaced micro triangles that can cut layers [first, last], one
+  // piece per patch, read in place from the patches (a band of a flat part
+  // can hold millions of them, too many to copy). Calls come in
+  // increasing, non-overlapping layer order; the pieces stay valid until
+  // finishBand.
+  const std::vector<const voxel::FixedMesh*>& trianglesFor(int first, int last);
+  // Called once layers up to `last` are voxelized: drops the patches the
+  // stream has passed, and of the rest keeps the newest up to the cap.
+  void finishBand(int last);
 
   // The displaced micro triangles in printer mm, a batch at a time,
   // independent of the stream, of every patch whose reach (its base box
@@ -57,7 +65,7 @@ class DisplacedSurface {
 
   // Points whose displacement was longer than the bound and was clamped.
   std::int64_t clampedPoints() const { return clamped_; }
-  std::size_t bytes() const { return cachedBytes_ + slab_.capacity() * sizeof(voxel::FixedTriangle); }
+  std::size_t bytes() const { return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]); }
 
  private:
   struct ActivePatch {
@@ -65,7 +73,7 @@ class DisplacedSurface {
     int firstLayer = 0, lastLayer = 0;  // reachable under any displacement
     std::uint64_t admitted = 0;         // admission order, for eviction
     bool cached = false;
-    std::vector<voxel::FixedTriangle> triangles;
+    voxel::FixedMesh micro;
   };
 
   // Tessellates and displaces the patches into micro triangles in mm.
@@ -96,7 +104,7 @@ class DisplacedSurface {
   std::deque<ActivePatch> active_;
   std::size_t cachedBytes_ = 0;
   mutable std::int64_t clamped_ = 0;
-  std::vector<voxel::FixedTriangle> slab_;
+  std::vector<const voxel::FixedMesh*> pieces_;
 };
 
 }  // namespace openfab::engine

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <thread>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -29,17 +28,15 @@ struct ActiveObject {
   int ownerId;                          // 1-based, in priority order
   std::size_t nextTriangle = 0;         // first triangle not yet swept in
   std::vector<std::uint32_t> triangles; // those that can cut this slab
-  const std::vector<voxel::FixedTriangle>* source = nullptr;  // what `triangles` index
+  // A displaced surface makes the micro triangles of a band itself, in
+  // pieces, valid until the band is finished.
+  const std::vector<const voxel::FixedMesh*>* pieces = nullptr;
 
   void sweep(int firstLayer, int lastLayer) {
     if (object->displaced) {
-      // A displaced surface makes this slab's micro triangles itself.
-      source = &object->displaced->trianglesFor(firstLayer, lastLayer);
-      triangles.resize(source->size());
-      std::iota(triangles.begin(), triangles.end(), 0u);
+      pieces = &object->displaced->trianglesFor(firstLayer, lastLayer);
       return;
     }
-    source = &object->triangles;
     auto& tris = object->triangles;
     std::erase_if(triangles, [&](std::uint32_t t) { return tris[t].lastLayer < firstLayer; });
     while (nextTriangle < tris.size() && tris[nextTriangle].firstLayer <= lastLayer) {
@@ -256,8 +253,9 @@ class Renderer {
     for (const auto& o : objects_) bytes += o.stage->bytes();
     for (const auto& a : working)
       if (a.object->displaced) bytes += a.object->displaced->bytes();
-    ledger_.add(bytes);
-    ledger_.release(cacheBytes_);
+    // By the change, so the peak never counts old and new sizes together.
+    if (bytes > cacheBytes_) ledger_.add(bytes - cacheBytes_);
+    else ledger_.release(cacheBytes_ - bytes);
     cacheBytes_ = bytes;
   }
 
@@ -285,6 +283,8 @@ class Renderer {
         mixtures_.clear(z * layerVoxels, (z + 1) * layerVoxels);
         voxelizeLayer(working, z, s, spans[z]);
       }, tbb::simple_partitioner());
+      for (auto& a : working)
+        if (a.object->displaced) a.object->displaced->finishBand(slab_.firstLayer + z1 - 1);
     }
 
     for (std::size_t k = 0; k < working.size(); ++k) {
@@ -316,7 +316,13 @@ class Renderer {
       if (window.layer < a.object->bounds.layerLo || window.layer >= a.object->bounds.layerHi) continue;
       s.crossings.clear();
       s.runs.clear();
-      voxel::collectCrossings(*a.source, a.triangles, window, s.crossings);
+      if (a.pieces) {
+        for (const voxel::FixedMesh* piece : *a.pieces)
+          if (piece->firstLayer() <= window.layer && window.layer <= piece->lastLayer())
+            voxel::collectCrossings(*piece, window, s.crossings);
+      } else {
+        voxel::collectCrossings(a.object->triangles, a.triangles, window, s.crossings);
+      }
       voxel::crossingsToRuns(s.crossings, window, s.runs, s.openRows);
       // Priority: claim only voxels no earlier (higher-priority) object owns.
       for (const voxel::Run& r : s.runs) {
@@ -389,8 +395,10 @@ SlabPlan planSlabs(std::size_t totalBudgetBytes, std::size_t fixedBytes, std::si
   // Slabs aim at a fixed working size rather than the whole budget: beyond
   // a few layers per thread, taller slabs buy no throughput (layers are the
   // unit of parallel work) but cost time to allocate and touch, and a fixed
-  // size keeps memory flat whatever the print's footprint. The budget is
-  // the ceiling.
+  // size keeps memory flat whatever the print's footprint. A large
+  // footprint still gets two layers per thread: with one, a 12-inch amber
+  // print took half as long again (each phase waits for its slowest
+  // layer). The budget is the ceiling.
   const std::size_t perThread = std::size_t(2) * std::max(threads, 1) * bytesPerLayer;
   const std::size_t target = std::min(budgetBytes, std::max(kWorkingSetBytes, perThread));
   plan.slabLayers = static_cast<int>(std::clamp<std::size_t>(target / bytesPerLayer, 1, std::max(layerCount, 1)));

@@ -1,4 +1,5 @@
 add_library(openfab_voxel STATIC
+  fixed_mesh.cpp
   fixed_triangle.cpp
   parity_voxelizer.cpp)
 openfab_target_defaults(openfab_voxel)

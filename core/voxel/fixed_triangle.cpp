@@ -14,6 +14,10 @@ std::optional<FixedTriangle> FixedTriangle::make(const glm::dvec3& a, const glm:
     t.y[i] = static_cast<std::int32_t>(frame.toFixed(v[i]->y, 1));
     t.z[i] = static_cast<std::int32_t>(frame.toFixed(v[i]->z, 2));
   }
+  return fromSnapped(t);
+}
+
+std::optional<FixedTriangle> FixedTriangle::fromSnapped(FixedTriangle t) {
   const std::int64_t area2 = (std::int64_t(t.y[1]) - t.y[0]) * (std::int64_t(t.z[2]) - t.z[0]) -
                              (std::int64_t(t.z[1]) - t.z[0]) * (std::int64_t(t.y[2]) - t.y[0]);
   if (area2 == 0) return std::nullopt;

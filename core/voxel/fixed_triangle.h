@@ -22,6 +22,8 @@ struct FixedTriangle {
   // spans no layer centre.
   static std::optional<FixedTriangle> make(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
                                            const VoxelFrame& frame);
+  // The same for a triangle already snapped (x, y and z set).
+  static std::optional<FixedTriangle> fromSnapped(FixedTriangle t);
 };
 
 }  // namespace openfab::voxel

@@ -42,38 +42,54 @@ void rowRange(const FixedTriangle& t, i64 zc, i64& yLo, i64& yHi) {
   yHi = static_cast<i64>(std::ceil(hi)) + kSubdivisions;
 }
 
+// Appends the crossings of triangle t with the rows of `window`.
+void crossTriangle(const FixedTriangle& t, const LayerWindow& window, i64 zc, std::vector<Crossing>& out) {
+  if (window.layer < t.firstLayer || window.layer > t.lastLayer) return;
+  i64 yLo, yHi;
+  rowRange(t, zc, yLo, yHi);
+  const i64 rowFirst = std::max<i64>(firstCentreAtOrAbove(yLo), window.rowLo);
+  const i64 rowLast = std::min<i64>(lastCentreAtOrBelow(yHi), window.rowHi - 1);
+  if (rowFirst > rowLast) return;
+
+  const i64 y0 = t.y[0], y1 = t.y[1], y2 = t.y[2];
+  const i64 z0 = t.z[0], z1 = t.z[1], z2 = t.z[2];
+  const bool tl0 = topLeft(y1, z1, y2, z2);  // edge opposite vertex 0
+  const bool tl1 = topLeft(y2, z2, y0, z0);
+  const bool tl2 = topLeft(y0, z0, y1, z1);
+  for (i64 row = rowFirst; row <= rowLast; ++row) {
+    const i64 yc = VoxelFrame::centreFixed(row);
+    const i64 w0 = edge(y1, z1, y2, z2, yc, zc);
+    const i64 w1 = edge(y2, z2, y0, z0, yc, zc);
+    const i64 w2 = edge(y0, z0, y1, z1, yc, zc);
+    if (!covers(w0, tl0) || !covers(w1, tl1) || !covers(w2, tl2)) continue;
+    // Hit at x = (w0 x0 + w1 x1 + w2 x2) / W; the first voxel column whose
+    // centre (c*256 + 128) is at or beyond it is ceil((N - 128 W) / 256 W).
+    const i128 W = i128(w0) + w1 + w2;
+    const i128 N = i128(w0) * t.x[0] + i128(w1) * t.x[1] + i128(w2) * t.x[2];
+    const i128 column = -floorDiv(-(N - kHalfVoxel * W), kSubdivisions * W);
+    out.push_back({static_cast<std::int32_t>(row), static_cast<std::int32_t>(column)});
+  }
+}
+
 }  // namespace
 
 void collectCrossings(std::span<const FixedTriangle> triangles, std::span<const std::uint32_t> candidates,
                       const LayerWindow& window, std::vector<Crossing>& out) {
   const i64 zc = VoxelFrame::centreFixed(window.layer);
-  for (std::uint32_t index : candidates) {
-    const FixedTriangle& t = triangles[index];
-    if (window.layer < t.firstLayer || window.layer > t.lastLayer) continue;
-    i64 yLo, yHi;
-    rowRange(t, zc, yLo, yHi);
-    const i64 rowFirst = std::max<i64>(firstCentreAtOrAbove(yLo), window.rowLo);
-    const i64 rowLast = std::min<i64>(lastCentreAtOrBelow(yHi), window.rowHi - 1);
-    if (rowFirst > rowLast) continue;
+  for (std::uint32_t index : candidates) crossTriangle(triangles[index], window, zc, out);
+}
 
-    const i64 y0 = t.y[0], y1 = t.y[1], y2 = t.y[2];
-    const i64 z0 = t.z[0], z1 = t.z[1], z2 = t.z[2];
-    const bool tl0 = topLeft(y1, z1, y2, z2);  // edge opposite vertex 0
-    const bool tl1 = topLeft(y2, z2, y0, z0);
-    const bool tl2 = topLeft(y0, z0, y1, z1);
-    for (i64 row = rowFirst; row <= rowLast; ++row) {
-      const i64 yc = VoxelFrame::centreFixed(row);
-      const i64 w0 = edge(y1, z1, y2, z2, yc, zc);
-      const i64 w1 = edge(y2, z2, y0, z0, yc, zc);
-      const i64 w2 = edge(y0, z0, y1, z1, yc, zc);
-      if (!covers(w0, tl0) || !covers(w1, tl1) || !covers(w2, tl2)) continue;
-      // Hit at x = (w0 x0 + w1 x1 + w2 x2) / W; the first voxel column whose
-      // centre (c*256 + 128) is at or beyond it is ceil((N - 128 W) / 256 W).
-      const i128 W = i128(w0) + w1 + w2;
-      const i128 N = i128(w0) * t.x[0] + i128(w1) * t.x[1] + i128(w2) * t.x[2];
-      const i128 column = -floorDiv(-(N - kHalfVoxel * W), kSubdivisions * W);
-      out.push_back({static_cast<std::int32_t>(row), static_cast<std::int32_t>(column)});
-    }
+
+void collectCrossings(const FixedMesh& mesh, const LayerWindow& window, std::vector<Crossing>& out) {
+  const i64 zc = VoxelFrame::centreFixed(window.layer);
+  const auto v = mesh.vertices();
+  for (const auto& tri : mesh.triangles()) {
+    const glm::i32vec3 &a = v[tri[0]], &b = v[tri[1]], &c = v[tri[2]];
+    // The triangle cuts the layer iff its z range holds the layer's centre.
+    if (std::min({a.z, b.z, c.z}) > zc || std::max({a.z, b.z, c.z}) < zc) continue;
+    FixedTriangle t = FixedMesh::unsnapped(a, b, c);
+    t.firstLayer = t.lastLayer = window.layer;
+    crossTriangle(t, window, zc, out);
   }
 }
 

@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "core/voxel/fixed_mesh.h"
 #include "core/voxel/fixed_triangle.h"
 
 namespace openfab::voxel {
@@ -43,6 +44,8 @@ struct Run {
 // into `triangles`) with the rows of `window`.
 void collectCrossings(std::span<const FixedTriangle> triangles, std::span<const std::uint32_t> candidates,
                       const LayerWindow& window, std::vector<Crossing>& out);
+// The same for every triangle of a snapped mesh.
+void collectCrossings(const FixedMesh& mesh, const LayerWindow& window, std::vector<Crossing>& out);
 
 // Sorts `crossings` and appends the inside runs they define, row by row in
 // increasing (row, x). A row with an odd number of crossings can only come

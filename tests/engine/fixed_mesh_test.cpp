@@ -1,0 +1,83 @@
+// A snapped mesh (voxel/fixed_mesh.h) voxelizes exactly as the same
+// triangles snapped one by one, in a fraction of the memory.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/geometry/mesh_reader.h"
+#include "core/voxel/fixed_mesh.h"
+#include "core/voxel/parity_voxelizer.h"
+
+namespace openfab {
+namespace {
+
+bool sameCrossing(const voxel::Crossing& a, const voxel::Crossing& b) { return a.row == b.row && a.column == b.column; }
+
+TEST(FixedMesh, GivesTheCrossingsOfItsTrianglesSnappedOneByOne) {
+  geometry::TriangleMesh bunny = geometry::readMeshFile(std::string(OPENFAB_SAMPLES) + "/meshes/bunny-closed-6k.obj");
+  // Scaled so that its triangles are about a voxel, as micro triangles are,
+  // and moved off the lattice.
+  voxel::VoxelFrame frame;
+  frame.voxelSizeMm = {0.0847, 0.0423, 0.03};
+  geometry::Box3 box;
+  for (const auto& p : bunny.positions) box.extend(p);
+  const double scale = 4.0 / (box.hi.x - box.lo.x);
+  for (auto& p : bunny.positions) p = (p - box.lo) * scale + glm::dvec3(1.013, 1.0071, 1.0037);
+
+  const voxel::FixedMesh mesh(bunny.positions, 0, bunny.positions.size(), bunny.triangles, frame);
+  std::vector<voxel::FixedTriangle> one;
+  for (const auto& t : bunny.triangles)
+    if (auto f = voxel::FixedTriangle::make(bunny.positions[t[0]], bunny.positions[t[1]], bunny.positions[t[2]], frame))
+      one.push_back(*f);
+  ASSERT_EQ(mesh.size(), one.size());
+  ASSERT_GT(mesh.size(), 1000u);
+  std::vector<std::uint32_t> all(one.size());
+  for (std::uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+
+  int first = std::numeric_limits<int>::max(), last = std::numeric_limits<int>::min();
+  for (const auto& t : one) first = std::min(first, t.firstLayer), last = std::max(last, t.lastLayer);
+  EXPECT_EQ(mesh.firstLayer(), first);
+  EXPECT_EQ(mesh.lastLayer(), last);
+
+  std::size_t crossings = 0;
+  for (int layer = first; layer <= last; ++layer) {
+    const voxel::LayerWindow window{layer, 0, 1000, 0, 1000};
+    std::vector<voxel::Crossing> a, b;
+    voxel::collectCrossings(mesh, window, a);
+    voxel::collectCrossings(one, all, window, b);
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end(), sameCrossing)) << "layer " << layer;
+    crossings += a.size();
+  }
+  EXPECT_GT(crossings, 10000u);
+  // Each triangle is as FixedTriangle::make makes it, oriented the same way.
+  for (std::size_t i = 0; i < mesh.size(); i += 97) {
+    const voxel::FixedTriangle t = mesh.triangle(i);
+    EXPECT_TRUE(std::equal(t.y, t.y + 3, one[i].y) && std::equal(t.z, t.z + 3, one[i].z)) << i;
+    EXPECT_EQ(t.firstLayer, one[i].firstLayer);
+  }
+  EXPECT_LT(mesh.bytes(), one.size() * sizeof(voxel::FixedTriangle) / 3);
+}
+
+TEST(FixedMesh, KeepsOnlyTheVerticesOfTrianglesThatCutALayer) {
+  // Two triangles in one layer slab (cut no layer centre) and one that
+  // spans layers: only the last one's corners stay.
+  voxel::VoxelFrame frame;
+  frame.voxelSizeMm = {0.1, 0.1, 0.1};
+  const std::vector<glm::dvec3> points = {{1, 1, 1.01}, {2, 1, 1.02}, {1, 2, 1.03}, {2, 2, 1.04},
+                                          {1, 1, 0.5},  {1, 2, 1.5},  {1, 1.5, 2.5}};
+  const voxel::FixedMesh mesh(points, 0, points.size(), {{0, 1, 2}, {1, 3, 2}, {4, 5, 6}}, frame);
+  ASSERT_EQ(mesh.size(), 1u);
+  EXPECT_EQ(mesh.vertices().size(), 3u);
+  EXPECT_EQ(mesh.firstLayer(), 5);
+  EXPECT_EQ(mesh.lastLayer(), 24);
+}
+
+TEST(FixedMesh, RefusesMoreVerticesThanItsIndicesName) {
+  const std::vector<glm::dvec3> points(voxel::FixedMesh::kMaxVertices + 1, glm::dvec3(1.0));
+  EXPECT_THROW(voxel::FixedMesh(points, 0, points.size(), {}, voxel::VoxelFrame{}), std::length_error);
+}
+
+}  // namespace
+}  // namespace openfab
