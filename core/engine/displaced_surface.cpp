@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <unordered_set>
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
@@ -17,8 +18,8 @@ constexpr std::size_t kPatchesPerBatch = 256;
 }  // namespace
 
 DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
-                                   const CancelToken* cancel, std::size_t cacheBytes)
-    : phase_(phase), frame_(frame), cancel_(cancel), cacheBytes_(cacheBytes), bound_(phase.bound()),
+                                   const CancelToken* cancel)
+    : phase_(phase), frame_(frame), cancel_(cancel), bound_(phase.bound()),
       patchEdge_(tessellate::patchEdge(phase)) {
   const tessellate::SurfaceFrames& frames = phase.frames();
   const std::size_t T = frames.triangleCount();
@@ -65,7 +66,7 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
       for (const auto& c : p.corners) b.extend(tessellate::cornerPosition(frames, t, c));
       const auto [lo, hi] = reachableLayers(b.lo, b.hi);
       if (hi < first) continue;  // the stream is already past it
-      active_.push_back({p, lo, hi, admissions_++, false, {}});
+      active_.push_back({p, lo, hi, false, {}});
     }
   }
   std::erase_if(active_, [&](const ActivePatch& a) {
@@ -102,24 +103,14 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
 
 void DisplacedSurface::finishBand(int last) {
   pieces_.clear();
-  // Entries the next band may need stay, up to the cap; the oldest go
-  // first. Everything else is finished with.
-  std::vector<ActivePatch*> kept;
-  for (ActivePatch& a : active_)
-    if (a.cached && a.lastLayer > last) kept.push_back(&a);
+  // A patch the stream has not passed reaches into the next band, which
+  // would displace it again at once if it went now: it stays.
   for (ActivePatch& a : active_)
     if (a.cached && a.lastLayer <= last) {
       cachedBytes_ -= a.micro.bytes();
       a.micro = {};
       a.cached = false;
     }
-  std::sort(kept.begin(), kept.end(), [](auto* a, auto* b) { return a->admitted < b->admitted; });
-  for (ActivePatch* a : kept) {
-    if (cachedBytes_ <= cacheBytes_) break;
-    cachedBytes_ -= a->micro.bytes();
-    a->micro = {};
-    a->cached = false;
-  }
 }
 
 void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,
@@ -142,11 +133,19 @@ void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<te
   }
 }
 
-std::vector<DisplacedSurface::BasePatch> DisplacedSurface::allPatches() const {
+std::vector<DisplacedSurface::BasePatch> DisplacedSurface::allPatches(
+    const std::function<bool(const geometry::Box3&)>& mayMatter) const {
   const tessellate::SurfaceFrames& frames = phase_.frames();
   std::vector<BasePatch> all;
   std::vector<tessellate::Patch> patches;
   for (std::uint32_t t = 0; t < frames.triangleCount(); ++t) {
+    if (mayMatter) {
+      geometry::Box3 reach;
+      for (int c = 0; c < 3; ++c) reach.extend(frames.corner(t, c));
+      reach.lo -= glm::dvec3(bound_);
+      reach.hi += glm::dvec3(bound_);
+      if (!mayMatter(reach)) continue;
+    }
     patches.clear();
     tessellate::splitTriangle(frames, t, patchEdge_, patches);
     for (const auto& p : patches) {
@@ -160,7 +159,11 @@ std::vector<DisplacedSurface::BasePatch> DisplacedSurface::allPatches() const {
 
 void DisplacedSurface::forEachTriangleFromAbove(const std::function<bool(const geometry::Box3&)>& mayMatter,
                                                 const std::function<void(TriangleBatch)>& visit) const {
-  const std::vector<BasePatch> all = allPatches();
+  // What cannot matter now never will (the caller's answer only turns
+  // false as it sees more), so whole surfaces and base triangles are
+  // asked first: an insect inside its amber is not even cut into patches.
+  if (!mayMatter(reach())) return;
+  const std::vector<BasePatch> all = allPatches(mayMatter);
   std::vector<std::uint32_t> order(all.size());
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return all[a].base.hi.z > all[b].base.hi.z; });
@@ -196,26 +199,46 @@ geometry::Box3 DisplacedSurface::displacedBox() const {
   // Branch and bound per face of the box: a patch can push the box out
   // along a direction only if its base extreme there lies within the bound
   // of the best value found so far, so only patches near the six extremes
-  // are displaced, not the whole surface.
-  const std::vector<BasePatch> all = allPatches();
+  // are displaced, not the whole surface. Base triangles are visited from
+  // the most extreme inwards and cut into patches only when reached (a
+  // patch's extreme is never beyond its triangle's), since cutting a
+  // 12-inch surface into its half a million patches costs more than
+  // displacing the few that matter.
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  const std::uint32_t T = static_cast<std::uint32_t>(frames.triangleCount());
+  std::vector<geometry::Box3> base(T);
+  for (std::uint32_t t = 0; t < T; ++t)
+    for (int c = 0; c < 3; ++c) base[t].extend(frames.corner(t, c));
   geometry::Box3 box;
-  std::vector<bool> done(all.size(), false);
-  std::vector<std::uint32_t> order(all.size());
+  std::unordered_set<std::uint64_t> done;  // (triangle, patch) already displaced
+  std::vector<std::uint32_t> order(T);
+  std::vector<tessellate::Patch> patches;
   for (int axis = 0; axis < 3; ++axis)
     for (int side = 0; side < 2; ++side) {
-      // Patches from the most extreme base value inwards.
-      auto extreme = [&](std::uint32_t k) { return side ? -all[k].base.hi[axis] : all[k].base.lo[axis]; };
+      auto extreme = [&](const geometry::Box3& b) { return side ? -b.hi[axis] : b.lo[axis]; };
       std::iota(order.begin(), order.end(), 0u);
-      std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return extreme(a) < extreme(b); });
+      std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return extreme(base[a]) < extreme(base[b]); });
       auto best = [&] { return box.empty() ? 1e300 : side ? -box.hi[axis] : box.lo[axis]; };
-      std::size_t i = 0;
+      std::size_t next = 0, inTriangle = 0;
+      patches.clear();
       displaceInBatches(
           [&](std::vector<tessellate::Patch>& out) {
-            while (i < order.size() && done[order[i]]) ++i;
-            if (i >= order.size() || extreme(order[i]) - bound_ >= best()) return false;
-            done[order[i]] = true;
-            out.push_back(all[order[i++]].patch);
-            return true;
+            for (;;) {
+              while (inTriangle < patches.size()) {
+                const tessellate::Patch& p = patches[inTriangle];
+                const std::uint64_t key = std::uint64_t(p.triangle) << 32 | inTriangle++;
+                geometry::Box3 b;
+                for (const auto& c : p.corners) b.extend(tessellate::cornerPosition(frames, p.triangle, c));
+                if (extreme(b) - bound_ < best() && done.insert(key).second) {
+                  out.push_back(p);
+                  return true;
+                }
+              }
+              if (next >= order.size() || extreme(base[order[next]]) - bound_ >= best()) return false;
+              patches.clear();
+              inTriangle = 0;
+              tessellate::splitTriangle(frames, order[next++], patchEdge_, patches);
+            }
           },
           [&](TriangleBatch batch) {
             for (const auto& tri : batch)

@@ -5,13 +5,12 @@
 // and each patch is tessellated into micropolygons, displaced by the
 // surface phase and snapped for voxelization (voxel::FixedMesh, keeping
 // only micro triangles that cut a layer centre) when the stream first
-// reaches it. Patches that straddle the end of a band of layers are cached
-// for the next band; the rest are dropped once the stream has passed them,
-// so memory follows the print's cross-section, not the object's size. A
-// fixed cap bounds the cache between bands: beyond it the oldest entries
-// are evicted and recomputed if a later band needs them again. What a band
-// needs stays whatever the cap: through the wings of the 12-inch insect in
-// amber that is about 250 MB (600 MB as separate triangles, plus a copy).
+// reaches it. Patches that straddle the end of a band of layers stay for
+// the next band; the rest are dropped once the stream has passed them, so
+// memory follows the print's cross-section, not the object's size: through
+// the wings of the 12-inch insect in amber about 250 MB (600 MB as
+// separate triangles, plus a copy). Dropping patches the next band needs,
+// to keep under a cap, only had them displaced again a band later.
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -31,8 +30,7 @@ class DisplacedSurface {
  public:
   // `cancel`, when set, is polled between batches of the passes over the
   // whole surface (the box here, the support map), which can take seconds.
-  DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame, const CancelToken* cancel = nullptr,
-                   std::size_t cacheBytes = std::size_t(64) << 20);
+  DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame, const CancelToken* cancel = nullptr);
 
   // Where the displaced surface can be (mm): the base surface's box grown
   // by the bound. Costs nothing.
@@ -50,7 +48,7 @@ class DisplacedSurface {
   // finishBand.
   const std::vector<const voxel::FixedMesh*>& trianglesFor(int first, int last);
   // Called once layers up to `last` are voxelized: drops the patches the
-  // stream has passed, and of the rest keeps the newest up to the cap.
+  // stream has passed.
   void finishBand(int last);
 
   // The displaced micro triangles in printer mm, a batch at a time,
@@ -58,7 +56,9 @@ class DisplacedSurface {
   // grown by the bound) `mayMatter` accepts. Patches come from the highest
   // down, and `mayMatter` is asked just before each is displaced, so a
   // caller that only needs what is visible from above (the support map)
-  // can skip patches already covered by what it has seen.
+  // can skip patches already covered by what it has seen. Its answer for
+  // a box may only turn from true to false, as it is asked first for the
+  // whole surface and for each base triangle.
   using TriangleBatch = std::span<const std::array<glm::dvec3, 3>>;
   void forEachTriangleFromAbove(const std::function<bool(const geometry::Box3&)>& mayMatter,
                                 const std::function<void(TriangleBatch)>& visit) const;
@@ -71,7 +71,6 @@ class DisplacedSurface {
   struct ActivePatch {
     tessellate::Patch patch;
     int firstLayer = 0, lastLayer = 0;  // reachable under any displacement
-    std::uint64_t admitted = 0;         // admission order, for eviction
     bool cached = false;
     voxel::FixedMesh micro;
   };
@@ -89,18 +88,17 @@ class DisplacedSurface {
     tessellate::Patch patch;
     geometry::Box3 base;
   };
-  std::vector<BasePatch> allPatches() const;
+  // Those of base triangles whose reach `mayMatter` accepts, when given.
+  std::vector<BasePatch> allPatches(const std::function<bool(const geometry::Box3&)>& mayMatter = {}) const;
 
   tessellate::SurfacePhase& phase_;
   voxel::VoxelFrame frame_;
   const CancelToken* cancel_;
-  std::size_t cacheBytes_;
   double bound_;
   double patchEdge_;
   std::vector<std::uint32_t> order_;  // base triangles by first reachable layer
   std::vector<int> firstLayer_;       // of each base triangle
   std::size_t next_ = 0;
-  std::uint64_t admissions_ = 0;
   std::deque<ActivePatch> active_;
   std::size_t cachedBytes_ = 0;
   mutable std::int64_t clamped_ = 0;
