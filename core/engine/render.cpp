@@ -396,13 +396,16 @@ SlabPlan planSlabs(std::size_t totalBudgetBytes, std::size_t fixedBytes, std::si
   // a few layers per thread, taller slabs buy no throughput (layers are the
   // unit of parallel work) but cost time to allocate and touch, and a fixed
   // size keeps memory flat whatever the print's footprint. A large
-  // footprint still gets two layers per thread: with one, a 12-inch amber
-  // print took half as long again (each phase waits for its slowest
-  // layer). The budget is the ceiling.
-  const std::size_t perThread = std::size_t(2) * std::max(threads, 1) * bytesPerLayer;
+  // footprint still gets a layer per thread, as the voxelizer and the
+  // ditherer run layers in parallel (two per thread cost the 12-inch
+  // insect in amber 280 MB more for 0-6 % less time). The budget is the
+  // ceiling.
+  const std::size_t perThread = std::size_t(std::max(threads, 1)) * bytesPerLayer;
   const std::size_t target = std::min(budgetBytes, std::max(kWorkingSetBytes, perThread));
   plan.slabLayers = static_cast<int>(std::clamp<std::size_t>(target / bytesPerLayer, 1, std::max(layerCount, 1)));
-  plan.firstSlabLayers = std::min(plan.slabLayers, std::max(2, threads));
+  // The first slice alone: a second layer would double its volume phase
+  // and gain nothing, since dithering a layer is serial.
+  plan.firstSlabLayers = 1;
   return plan;
 }
 

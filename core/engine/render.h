@@ -62,9 +62,9 @@ PrintExtent printExtent(const std::vector<PlacedObject>& objects);
 output::RenderStats render(const world::FabWorld& world, const RenderOptions& options, output::SliceSink& sink,
                            MemoryLedger* ledger = nullptr);
 
-// Plan of slab heights: the first slab is short so the first slice comes
-// out quickly; the rest hold a fixed working size (256 MB, or two layers per
-// thread if more), never more than the budget.
+// Plan of slab heights: the first slab is one layer so the first slice
+// comes out quickly; the rest hold a fixed working size (256 MB, or one
+// layer per thread if more), never more than the budget.
 struct SlabPlan {
   int firstSlabLayers = 1;
   int slabLayers = 1;
