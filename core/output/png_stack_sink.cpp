@@ -112,7 +112,6 @@ void PngStackSink::begin(const PrintInfo& info) {
   for (const Done& d : done_)
     journal += nlohmann::json{{"layer", d.layer}, {"crc32", d.crc}, {"counts", d.counts}}.dump() + "\n";
   writeFileAtomically(journalFile(), journal, Durable::no);
-  writeSupportMap();
 }
 
 void PngStackSink::writeSupportMap() {
@@ -166,6 +165,9 @@ void PngStackSink::consume(std::span<const Slice> slices) {
 }
 
 void PngStackSink::finish(const RenderStats& stats) {
+  // Written last rather than first: at 12 inches its encoding would hold
+  // up the first slice by a quarter of a second.
+  writeSupportMap();
   nlohmann::json m;
   m["format"] = "openfab-png-stack";
   m["version"] = 1;
