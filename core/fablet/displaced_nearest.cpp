@@ -44,10 +44,12 @@ DisplacedNearest::DisplacedNearest(tessellate::SurfacePhase& phase, const voxel:
                                    std::size_t cacheBytes, Exactness exactness)
     : phase_(phase), grid_(frame), cacheBytes_(cacheBytes), bound_(static_cast<float>(phase.bound())),
       tolerance_(kTolerance * static_cast<float>(std::min({frame.voxelSizeMm.x, frame.voxelSizeMm.y, frame.voxelSizeMm.z}))),
-      exactness_(exactness) {
-  const tessellate::SurfaceFrames& frames = phase.frames();
+      exactness_(exactness) {}
+
+void DisplacedNearest::buildPatches() {
+  const tessellate::SurfaceFrames& frames = phase_.frames();
   for (std::uint32_t t = 0; t < frames.triangleCount(); ++t)
-    tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase), patches_);
+    tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase_), patches_);
   std::vector<glm::vec3> corners;
   std::vector<std::array<std::uint32_t, 3>> flat;
   corners.reserve(3 * patches_.size());
@@ -62,6 +64,7 @@ DisplacedNearest::DisplacedNearest(tessellate::SurfacePhase& phase, const voxel:
 }
 
 void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
+  if (!flat_) buildPatches();
   ++generation_;
   const auto byRows = [](const glm::ivec3& a, const glm::ivec3& b) { return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x); };
   const std::vector<glm::ivec3> made = grid_.admit(voxels);
@@ -234,7 +237,8 @@ void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint>
 }
 
 std::size_t DisplacedNearest::bytes() const {
-  return residentBytes_ + grid_.bytes() + flat_->bytes() + patches_.size() * (sizeof(tessellate::Patch) + 16);
+  return residentBytes_ + grid_.bytes() + (flat_ ? flat_->bytes() : 0) +
+         patches_.size() * (sizeof(tessellate::Patch) + 16);
 }
 
 }  // namespace openfab::fablet

@@ -80,9 +80,12 @@ class DisplacedNearest final : public NearestIndex {
   // Patches displaced so far, counting those displaced again after the
   // cache evicted them (for benchmarks and tests of the cache).
   std::uint64_t patchesDisplaced() const { return displaced_; }
-  std::size_t patchCount() const { return patches_.size(); }
 
  private:
+  // Cuts the surface into patches and indexes their flat triangles, on
+  // the first prepare(): at 12 inches that takes a third of a second,
+  // which the slices below the part need not wait for.
+  void buildPatches();
   void displace(std::span<const std::uint32_t> patches);
   // Keeps of `list` (resident patches) those that can hold the nearest
   // point to a point within `radius` of `centre`, judged by their
