@@ -105,6 +105,11 @@ if dither:
                   f"({a['fea_bar_4800']['iterations']} iterations), the 100k-element part in "
                   f"{a['fea_part_100k']['seconds']:.1f} s ({a['fea_part_100k']['iterations']} iterations); "
                   f"before: {fea['before']['fea_bar_4800_seconds']:.2f} s and {fea['before']['fea_part_100k_seconds']:.1f} s.", ""]
+# Profiles are read by a person, not measured by the suite: they come from
+# bench/profiles.md, written by hand from perf runs, and say which code.
+profiles = os.path.join(root, "profiles.md")
+if os.path.exists(profiles):
+    lines += [open(profiles).read().rstrip(), ""]
 out = os.path.join(root, "RESULTS.md")
 open(out, "w").write("\n".join(lines))
 print(open(out).read())
