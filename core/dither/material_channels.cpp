@@ -1,16 +1,47 @@
 #include "core/dither/material_channels.h"
 
+#include <algorithm>
+#include <limits>
+#include <utility>
+
+#include <tbb/parallel_for.h>
+
 namespace openfab::dither {
 
 bool MaterialChannels::addFrom(const engine::MixtureGrid& mixtures) {
-  const int before = count();
-  for (std::size_t v = 0; v < mixtures.voxelCount(); ++v)
-    for (engine::MaterialSlot s : mixtures.materials(v))
-      if (channel_[s] < 0) {
-        channel_[s] = count();
-        slots_.push_back(s);
+  // Chunks of the grid find, in parallel, where each unseen slot first
+  // appears (voxel, then place in its list); the new slots then take
+  // channels in that order, the numbering a serial scan gives. A slab is
+  // scanned twice per render (ditherer and quality report), and serially
+  // it cost 4 % of a 12-inch print.
+  constexpr std::size_t kChunk = std::size_t(1) << 18;
+  constexpr std::uint64_t kNone = std::numeric_limits<std::uint64_t>::max();
+  using Firsts = std::array<std::uint64_t, engine::kMaxMaterialsPerWorld + 1>;
+  const std::size_t n = mixtures.voxelCount();
+  std::vector<Firsts> firsts((n + kChunk - 1) / kChunk);
+  tbb::parallel_for(std::size_t(0), firsts.size(), [&](std::size_t k) {
+    Firsts& first = firsts[k];
+    first.fill(kNone);
+    for (std::size_t v = k * kChunk; v < std::min(n, (k + 1) * kChunk); ++v) {
+      const auto materials = mixtures.materials(v);
+      for (std::size_t i = 0; i < materials.size(); ++i) {
+        const engine::MaterialSlot s = materials[i];
+        if (channel_[s] < 0 && first[s] == kNone) first[s] = std::uint64_t(v) * engine::kMaxMaterialsPerVoxel + i;
       }
-  return count() != before;
+    }
+  });
+  std::vector<std::pair<std::uint64_t, engine::MaterialSlot>> found;
+  for (int s = 0; s <= engine::kMaxMaterialsPerWorld; ++s) {
+    std::uint64_t at = kNone;
+    for (const Firsts& first : firsts) at = std::min(at, first[s]);
+    if (at != kNone) found.emplace_back(at, static_cast<engine::MaterialSlot>(s));
+  }
+  std::sort(found.begin(), found.end());
+  for (const auto& [at, s] : found) {
+    channel_[s] = count();
+    slots_.push_back(s);
+  }
+  return !found.empty();
 }
 
 }  // namespace openfab::dither
