@@ -1,7 +1,10 @@
 #include "core/dither/dither_quality.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <tbb/parallel_for.h>
 
 namespace openfab::dither {
 
@@ -54,25 +57,37 @@ void DitherQuality::addSlab(const engine::MixtureGrid& mixtures, const SlabShape
       flush(band_, error3d_, windows3d_);
       band_index_ = band;
     }
-    for (int y = 0; y < ny_; ++y)
-      for (int x = 0; x < nx_; ++x) {
-        const std::size_t v = z * layerSize + std::size_t(y) * nx_ + x;
-        const auto materials = mixtures.materials(v);
-        if (materials.empty()) continue;
-        const std::size_t w = (y / kWindow) * wx + x / kWindow;
-        const auto quantities = mixtures.quantities(v);
-        ++voxels_;
-        layer_.count[w] += 1, band_.count[w] += 1;
-        for (std::size_t i = 0; i < materials.size(); ++i) {
-          const int c = channels_.channelOf(materials[i]);
-          target_[c] += quantities[i];
-          layer_.target[c][w] += quantities[i];
-          band_.target[c][w] += quantities[i];
+    // Rows of windows in parallel: each touches only its own windows, and
+    // its share of the totals is added in row order, so the report does
+    // not depend on the thread count.
+    std::vector<Totals> rows(wy, Totals{0, std::vector<double>(channels_.count(), 0.0),
+                                        std::vector<double>(channels_.count(), 0.0)});
+    tbb::parallel_for(std::size_t(0), wy, [&](std::size_t row) {
+      Totals& t = rows[row];
+      for (int y = int(row) * kWindow; y < std::min(ny_, int(row + 1) * kWindow); ++y)
+        for (int x = 0; x < nx_; ++x) {
+          const std::size_t v = z * layerSize + std::size_t(y) * nx_ + x;
+          const auto materials = mixtures.materials(v);
+          if (materials.empty()) continue;
+          const std::size_t w = row * wx + x / kWindow;
+          const auto quantities = mixtures.quantities(v);
+          ++t.voxels;
+          layer_.count[w] += 1, band_.count[w] += 1;
+          for (std::size_t i = 0; i < materials.size(); ++i) {
+            const int c = channels_.channelOf(materials[i]);
+            t.target[c] += quantities[i];
+            layer_.target[c][w] += quantities[i];
+            band_.target[c][w] += quantities[i];
+          }
+          // A slot outside the voxel's mixture still counts as achieved.
+          const int got = slots[v] ? channels_.channelOf(slots[v]) : -1;
+          if (got >= 0) t.achieved[got] += 1, layer_.achieved[got][w] += 1, band_.achieved[got][w] += 1;
         }
-        // A slot outside the voxel's mixture still counts as achieved.
-        const int got = slots[v] ? channels_.channelOf(slots[v]) : -1;
-        if (got >= 0) achieved_[got] += 1, layer_.achieved[got][w] += 1, band_.achieved[got][w] += 1;
-      }
+    });
+    for (const Totals& t : rows) {
+      voxels_ += t.voxels;
+      for (int c = 0; c < channels_.count(); ++c) target_[c] += t.target[c], achieved_[c] += t.achieved[c];
+    }
     flush(layer_, error2d_, windows2d_);
   }
 }

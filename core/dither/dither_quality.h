@@ -42,6 +42,10 @@ class DitherQuality {
     void reset(std::size_t windows, int channels);
     void widen(int channels);
   };
+  struct Totals {  // of a part of a layer
+    std::size_t voxels;
+    std::vector<double> target, achieved;  // per channel
+  };
   // Adds the windows' mean absolute errors per channel to sum/counted.
   void flush(Windows& w, std::vector<double>& errorSum, std::vector<double>& windowsCounted);
   void widenAll();
