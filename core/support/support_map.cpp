@@ -79,6 +79,10 @@ void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
       const i64 c0 = std::max<i64>(voxel::firstCentreAtOrAbove(xMin), window_.colLo);
       const i64 c1 = std::min<i64>(voxel::lastCentreAtOrBelow(xMax), window_.colHi - 1);
       if (r0 > r1 || c0 > c1) continue;
+      // The highest top the triangle can give a column: columns already at
+      // or above it (under the dome's top, everywhere its bottom lies) skip
+      // the exact test and its 128-bit division.
+      const i64 highest = voxel::firstCentreAtOrAbove(std::max({t.z[0], t.z[1], t.z[2]})) - 1;
       const bool tl0 = topLeft(t.x[1], t.y[1], t.x[2], t.y[2]);
       const bool tl1 = topLeft(t.x[2], t.y[2], t.x[0], t.y[0]);
       const bool tl2 = topLeft(t.x[0], t.y[0], t.x[1], t.y[1]);
@@ -86,6 +90,7 @@ void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
         const i64 yc = voxel::VoxelFrame::centreFixed(row);
         std::int32_t* tops = top_.data() + std::size_t(row - window_.rowLo) * window_.width();
         for (i64 col = c0; col <= c1; ++col) {
+          if (tops[col - window_.colLo] >= highest) continue;
           const i64 xc = voxel::VoxelFrame::centreFixed(col);
           const i64 w0 = edge(t.x[1], t.y[1], t.x[2], t.y[2], xc, yc);
           const i64 w1 = edge(t.x[2], t.y[2], t.x[0], t.y[0], xc, yc);
