@@ -133,19 +133,17 @@ void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<te
   }
 }
 
-std::vector<DisplacedSurface::BasePatch> DisplacedSurface::allPatches(
+std::vector<DisplacedSurface::BasePatch> DisplacedSurface::patchesThatMayMatter(
     const std::function<bool(const geometry::Box3&)>& mayMatter) const {
   const tessellate::SurfaceFrames& frames = phase_.frames();
   std::vector<BasePatch> all;
   std::vector<tessellate::Patch> patches;
   for (std::uint32_t t = 0; t < frames.triangleCount(); ++t) {
-    if (mayMatter) {
-      geometry::Box3 reach;
-      for (int c = 0; c < 3; ++c) reach.extend(frames.corner(t, c));
-      reach.lo -= glm::dvec3(bound_);
-      reach.hi += glm::dvec3(bound_);
-      if (!mayMatter(reach)) continue;
-    }
+    geometry::Box3 reach;
+    for (int c = 0; c < 3; ++c) reach.extend(frames.corner(t, c));
+    reach.lo -= glm::dvec3(bound_);
+    reach.hi += glm::dvec3(bound_);
+    if (!mayMatter(reach)) continue;
     patches.clear();
     tessellate::splitTriangle(frames, t, patchEdge_, patches);
     for (const auto& p : patches) {
@@ -163,7 +161,7 @@ void DisplacedSurface::forEachTriangleFromAbove(const std::function<bool(const g
   // false as it sees more), so whole surfaces and base triangles are
   // asked first: an insect inside its amber is not even cut into patches.
   if (!mayMatter(reach())) return;
-  const std::vector<BasePatch> all = allPatches(mayMatter);
+  const std::vector<BasePatch> all = patchesThatMayMatter(mayMatter);
   std::vector<std::uint32_t> order(all.size());
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return all[a].base.hi.z > all[b].base.hi.z; });

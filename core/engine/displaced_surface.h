@@ -83,13 +83,13 @@ class DisplacedSurface {
   // at a time.
   void displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,
                          const std::function<void(TriangleBatch)>& visit) const;
-  // Every patch of the surface with its base box.
+  // A patch with its base box.
   struct BasePatch {
     tessellate::Patch patch;
     geometry::Box3 base;
   };
-  // Those of base triangles whose reach `mayMatter` accepts, when given.
-  std::vector<BasePatch> allPatches(const std::function<bool(const geometry::Box3&)>& mayMatter = {}) const;
+  // The patches of the base triangles whose reach `mayMatter` accepts.
+  std::vector<BasePatch> patchesThatMayMatter(const std::function<bool(const geometry::Box3&)>& mayMatter) const;
 
   tessellate::SurfacePhase& phase_;
   voxel::VoxelFrame frame_;
