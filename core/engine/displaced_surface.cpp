@@ -19,38 +19,64 @@ constexpr std::size_t kPatchesPerBatch = 256;
 
 DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
                                    const CancelToken* cancel)
-    : phase_(phase), frame_(frame), cancel_(cancel), bound_(phase.bound()),
-      patchEdge_(tessellate::patchEdge(phase)) {
+    : phase_(phase), frame_(frame), cancel_(cancel), patchEdge_(tessellate::patchEdge(phase)) {
   const tessellate::SurfaceFrames& frames = phase.frames();
   const std::size_t T = frames.triangleCount();
   firstLayer_.resize(T);
   for (std::uint32_t t = 0; t < T; ++t) {
     geometry::Box3 b;
     for (int c = 0; c < 3; ++c) b.extend(frames.corner(t, c));
-    firstLayer_[t] = reachableLayers(b.lo, b.hi).first;
+    firstLayer_[t] = reachableLayers(t, b).first;
   }
   order_.resize(T);
   std::iota(order_.begin(), order_.end(), 0u);
   std::stable_sort(order_.begin(), order_.end(), [&](auto a, auto b) { return firstLayer_[a] < firstLayer_[b]; });
 }
 
-std::pair<int, int> DisplacedSurface::reachableLayers(const glm::dvec3& lo, const glm::dvec3& hi) const {
+geometry::Box3 DisplacedSurface::reachOf(std::uint32_t t, geometry::Box3 base) const {
+  const double b = phase_.triangleBound(t);
+  base.lo -= glm::dvec3(b);
+  base.hi += glm::dvec3(b);
+  return base;
+}
+
+std::pair<int, int> DisplacedSurface::reachableLayers(std::uint32_t t, const geometry::Box3& base) const {
   // One fixed-point unit of slack covers the snapping of micro vertices.
-  const std::int64_t zLo = frame_.toFixed(lo.z - bound_, 2) - 1, zHi = frame_.toFixed(hi.z + bound_, 2) + 1;
+  const geometry::Box3 r = reachOf(t, base);
+  const std::int64_t zLo = frame_.toFixed(r.lo.z, 2) - 1, zHi = frame_.toFixed(r.hi.z, 2) + 1;
   return {static_cast<int>(voxel::firstCentreAtOrAbove(zLo)), static_cast<int>(voxel::lastCentreAtOrBelow(zHi))};
 }
 
 void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patches,
                                        std::vector<std::vector<std::array<glm::dvec3, 3>>>& out) const {
-  tessellate::DisplacedPatches displaced;
-  tessellate::displacePatches(phase_, patches, displaced);
-  clamped_ += displaced.clamped;
+  // A patch of a triangle whose bound is 0 is its flat triangle: its micro
+  // triangles tile it exactly, so their box and what they show from above
+  // are its own (the MagicPostcard's front face: millions of micro
+  // triangles fewer). The rest are tessellated and displaced.
+  const tessellate::SurfaceFrames& frames = phase_.frames();
   out.resize(patches.size());
-  tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
+  std::vector<tessellate::Patch> work;
+  std::vector<std::size_t> worked;
+  for (std::size_t k = 0; k < patches.size(); ++k) {
     out[k].clear();
-    out[k].reserve(displaced.micro[k].triangles.size());
-    for (const auto& tri : displaced.micro[k].triangles)
-      out[k].push_back({displaced.position(k, tri[0]), displaced.position(k, tri[1]), displaced.position(k, tri[2])});
+    if (phase_.triangleBound(patches[k].triangle) > 0) {
+      work.push_back(patches[k]);
+      worked.push_back(k);
+      continue;
+    }
+    std::array<glm::dvec3, 3> flat;
+    for (int c = 0; c < 3; ++c) flat[c] = tessellate::cornerPosition(frames, patches[k].triangle, patches[k].corners[c]);
+    out[k].push_back(flat);
+  }
+  if (work.empty()) return;
+  tessellate::DisplacedPatches displaced;
+  tessellate::displacePatches(phase_, work, displaced);
+  clamped_ += displaced.clamped;
+  tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t j) {
+    std::vector<std::array<glm::dvec3, 3>>& o = out[worked[j]];
+    o.reserve(displaced.micro[j].triangles.size());
+    for (const auto& tri : displaced.micro[j].triangles)
+      o.push_back({displaced.position(j, tri[0]), displaced.position(j, tri[1]), displaced.position(j, tri[2])});
   });
 }
 
@@ -64,7 +90,7 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
     for (const tessellate::Patch& p : patches) {
       geometry::Box3 b;
       for (const auto& c : p.corners) b.extend(tessellate::cornerPosition(frames, t, c));
-      const auto [lo, hi] = reachableLayers(b.lo, b.hi);
+      const auto [lo, hi] = reachableLayers(t, b);
       if (hi < first) continue;  // the stream is already past it
       active_.push_back({p, lo, hi, false, {}});
     }
@@ -139,11 +165,9 @@ std::vector<DisplacedSurface::BasePatch> DisplacedSurface::patchesThatMayMatter(
   std::vector<BasePatch> all;
   std::vector<tessellate::Patch> patches;
   for (std::uint32_t t = 0; t < frames.triangleCount(); ++t) {
-    geometry::Box3 reach;
-    for (int c = 0; c < 3; ++c) reach.extend(frames.corner(t, c));
-    reach.lo -= glm::dvec3(bound_);
-    reach.hi += glm::dvec3(bound_);
-    if (!mayMatter(reach)) continue;
+    geometry::Box3 base;
+    for (int c = 0; c < 3; ++c) base.extend(frames.corner(t, c));
+    if (!mayMatter(reachOf(t, base))) continue;
     patches.clear();
     tessellate::splitTriangle(frames, t, patchEdge_, patches);
     for (const auto& p : patches) {
@@ -164,17 +188,16 @@ void DisplacedSurface::forEachTriangleFromAbove(const std::function<bool(const g
   const std::vector<BasePatch> all = patchesThatMayMatter(mayMatter);
   std::vector<std::uint32_t> order(all.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return all[a].base.hi.z > all[b].base.hi.z; });
+  std::vector<double> top(all.size());
+  for (std::size_t k = 0; k < all.size(); ++k) top[k] = reachOf(all[k].patch.triangle, all[k].base).hi.z;
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return top[a] > top[b]; });
   std::size_t i = 0;
   displaceInBatches(
       [&](std::vector<tessellate::Patch>& out) {
         while (i < order.size()) {
-          geometry::Box3 reach = all[order[i]].base;
-          reach.lo -= glm::dvec3(bound_);
-          reach.hi += glm::dvec3(bound_);
-          const tessellate::Patch& p = all[order[i++]].patch;
-          if (mayMatter(reach)) {
-            out.push_back(p);
+          const BasePatch& p = all[order[i++]];
+          if (mayMatter(reachOf(p.patch.triangle, p.base))) {
+            out.push_back(p.patch);
             return true;
           }
         }
@@ -186,22 +209,25 @@ void DisplacedSurface::forEachTriangleFromAbove(const std::function<bool(const g
 geometry::Box3 DisplacedSurface::reach() const {
   const tessellate::SurfaceFrames& frames = phase_.frames();
   geometry::Box3 box;
-  for (std::uint32_t t = 0; t < frames.triangleCount(); ++t)
-    for (int c = 0; c < 3; ++c) box.extend(frames.corner(t, c));
-  box.lo -= glm::dvec3(bound_);
-  box.hi += glm::dvec3(bound_);
+  for (std::uint32_t t = 0; t < frames.triangleCount(); ++t) {
+    geometry::Box3 base;
+    for (int c = 0; c < 3; ++c) base.extend(frames.corner(t, c));
+    const geometry::Box3 r = reachOf(t, base);
+    box.extend(r.lo);
+    box.extend(r.hi);
+  }
   return box;
 }
 
-geometry::Box3 DisplacedSurface::displacedBox() const {
+geometry::Box3 DisplacedSurface::displacedBox(const geometry::Box3& keepInside) const {
   // Branch and bound per face of the box: a patch can push the box out
   // along a direction only if its base extreme there lies within the bound
-  // of the best value found so far, so only patches near the six extremes
-  // are displaced, not the whole surface. Base triangles are visited from
-  // the most extreme inwards and cut into patches only when reached (a
-  // patch's extreme is never beyond its triangle's), since cutting a
-  // 12-inch surface into its half a million patches costs more than
-  // displacing the few that matter.
+  // of what would still matter (see below), so only patches near the six
+  // extremes are displaced, not the whole surface. Base triangles are
+  // visited from the most extreme inwards and cut into patches only when
+  // reached (a patch's extreme is never beyond its triangle's), since
+  // cutting a 12-inch surface into its half a million patches costs more
+  // than displacing the few that matter.
   const tessellate::SurfaceFrames& frames = phase_.frames();
   const std::uint32_t T = static_cast<std::uint32_t>(frames.triangleCount());
   std::vector<geometry::Box3> base(T);
@@ -213,10 +239,26 @@ geometry::Box3 DisplacedSurface::displacedBox() const {
   std::vector<tessellate::Patch> patches;
   for (int axis = 0; axis < 3; ++axis)
     for (int side = 0; side < 2; ++side) {
+      // Along the face's outward direction, as a value that decreases
+      // outwards (lo as is, hi negated).
       auto extreme = [&](const geometry::Box3& b) { return side ? -b.hi[axis] : b.lo[axis]; };
       std::iota(order.begin(), order.end(), 0u);
-      std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return extreme(base[a]) < extreme(base[b]); });
-      auto best = [&] { return box.empty() ? 1e300 : side ? -box.hi[axis] : box.lo[axis]; };
+      std::stable_sort(order.begin(), order.end(),
+                       [&](auto a, auto b) { return extreme(reachOf(a, base[a])) < extreme(reachOf(b, base[b])); });
+      // A patch matters if it can reach beyond this: the next voxel centre
+      // outside the face (a centre on the face is inside, so reaching it
+      // counts), or the outside of keepInside.
+      auto matters = [&] {
+        if (box.empty()) return 1e300;
+        const double step = frame_.voxelSizeMm[axis];
+        const double face = side ? box.hi[axis] : box.lo[axis];
+        const std::int64_t fixed = frame_.toFixed(face, axis);
+        const double centre = side ? frame_.centreMm(voxel::lastCentreAtOrBelow(fixed) + 1, axis)
+                                   : frame_.centreMm(voxel::firstCentreAtOrAbove(fixed) - 1, axis);
+        const double slack = 1e-6 * step;  // for rounding between mm and the lattice
+        return side ? std::min(-face, std::max(-centre + slack, -keepInside.hi[axis]))
+                    : std::min(face, std::max(centre + slack, keepInside.lo[axis]));
+      };
       std::size_t next = 0, inTriangle = 0;
       patches.clear();
       displaceInBatches(
@@ -227,12 +269,12 @@ geometry::Box3 DisplacedSurface::displacedBox() const {
                 const std::uint64_t key = std::uint64_t(p.triangle) << 32 | inTriangle++;
                 geometry::Box3 b;
                 for (const auto& c : p.corners) b.extend(tessellate::cornerPosition(frames, p.triangle, c));
-                if (extreme(b) - bound_ < best() && done.insert(key).second) {
+                if (extreme(reachOf(p.triangle, b)) < matters() && done.insert(key).second) {
                   out.push_back(p);
                   return true;
                 }
               }
-              if (next >= order.size() || extreme(base[order[next]]) - bound_ >= best()) return false;
+              if (next >= order.size() || extreme(reachOf(order[next], base[order[next]])) >= matters()) return false;
               patches.clear();
               inTriangle = 0;
               tessellate::splitTriangle(frames, order[next++], patchEdge_, patches);

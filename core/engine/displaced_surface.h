@@ -38,8 +38,13 @@ class DisplacedSurface {
   // The box of the displaced surface itself (mm), so slice counts and
   // build-volume checks match what is printed rather than the conservative
   // bound. Only the patches that can reach the box's faces are displaced
-  // to find it, which for a large flat part still takes seconds.
-  geometry::Box3 displacedBox() const;
+  // to find it. A face is exact where that matters: patches that could push
+  // it out only short of the next voxel centre, and not out of
+  // `keepInside`, are left alone, so the box has the same voxel centres
+  // as the exact one and leaves `keepInside` iff the exact one does. (A
+  // flat part whose relief touches its bound all over, such as the
+  // MagicPostcard's border, would otherwise displace its whole face.)
+  geometry::Box3 displacedBox(const geometry::Box3& keepInside) const;
 
   // The displaced micro triangles that can cut layers [first, last], one
   // piece per patch, read in place from the patches (a band of a flat part
@@ -78,7 +83,10 @@ class DisplacedSurface {
   // Tessellates and displaces the patches into micro triangles in mm.
   void displacePatches(std::span<const tessellate::Patch> patches,
                        std::vector<std::vector<std::array<glm::dvec3, 3>>>& out) const;
-  std::pair<int, int> reachableLayers(const glm::dvec3& lo, const glm::dvec3& hi) const;
+  // Where what lies in `base` (of base triangle t) can be displaced to:
+  // the box grown by t's bound, and the layers that box can cut.
+  geometry::Box3 reachOf(std::uint32_t t, geometry::Box3 base) const;
+  std::pair<int, int> reachableLayers(std::uint32_t t, const geometry::Box3& base) const;
   // Displaces the patches `next` appends (false: no more), a bounded batch
   // at a time.
   void displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,
@@ -94,7 +102,6 @@ class DisplacedSurface {
   tessellate::SurfacePhase& phase_;
   voxel::VoxelFrame frame_;
   const CancelToken* cancel_;
-  double bound_;
   double patchEdge_;
   std::vector<std::uint32_t> order_;  // base triangles by first reachable layer
   std::vector<int> firstLayer_;       // of each base triangle

@@ -30,10 +30,15 @@ void placeDisplaced(const world::FabWorld& world, const voxel::VoxelFrame& frame
   geometry::Box3 volume;
   volume.extend(glm::dvec3(0));
   volume.extend(glm::dvec3(world.printer.buildVolumeMm[0], world.printer.buildVolumeMm[1], world.printer.buildVolumeMm[2]));
-  const geometry::Box3 box = others.contains(reach) && volume.contains(reach) ? reach : p.displaced->displacedBox();
+  // What touches the volume's walls is inside, up to float rounding.
+  geometry::Box3 allowed = volume;
   for (int a = 0; a < 3; ++a) {
-    const double eps = 1e-9 * world.printer.buildVolumeMm[a];
-    if (box.lo[a] < -eps || box.hi[a] > world.printer.buildVolumeMm[a] + eps) {
+    allowed.lo[a] -= 1e-9 * world.printer.buildVolumeMm[a];
+    allowed.hi[a] += 1e-9 * world.printer.buildVolumeMm[a];
+  }
+  const geometry::Box3 box = others.contains(reach) && volume.contains(reach) ? reach : p.displaced->displacedBox(allowed);
+  for (int a = 0; a < 3; ++a) {
+    if (box.lo[a] < allowed.lo[a] || box.hi[a] > allowed.hi[a]) {
       char buf[256];
       std::snprintf(buf, sizeof buf,
                     "its displaced surface leaves the build volume along %c: spans %.3f..%.3f mm, volume is 0..%.3f mm",

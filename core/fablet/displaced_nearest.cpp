@@ -159,12 +159,32 @@ MicroHit DisplacedNearest::narrow(const glm::vec3& centre, float radius,
 }
 
 void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
-  std::vector<tessellate::Patch> batch;
-  for (std::uint32_t id : ids) batch.push_back(patches_[id]);
-  tessellate::DisplacedPatches displaced;
-  tessellate::displacePatches(phase_, batch, displaced);
   const tessellate::SurfaceFrames& frames = phase_.frames();
-  tbb::parallel_for(std::size_t(0), ids.size(), [&](std::size_t k) {
+  auto flatOf = [&](const tessellate::Patch& patch) {
+    std::array<glm::vec3, 3> flat;
+    for (int c = 0; c < 3; ++c) flat[c] = glm::vec3(tessellate::cornerPosition(frames, patch.triangle, patch.corners[c]));
+    return flat;
+  };
+  // A patch of a triangle whose bound is 0 is its flat triangle (its micro
+  // triangles tile it), searched as one triangle; the rest are displaced.
+  std::vector<std::uint32_t> displacedIds;
+  for (std::uint32_t id : ids) {
+    const tessellate::Patch& patch = patches_[id];
+    if (phase_.triangleBound(patch.triangle) > 0) {
+      displacedIds.push_back(id);
+      continue;
+    }
+    const std::array<glm::vec3, 3> flat = flatOf(patch);
+    std::vector<glm::vec3> corners(flat.begin(), flat.end()), weights;
+    for (const tessellate::PatchCorner& c : patch.corners) weights.push_back(glm::vec3(c.weights));
+    resident_[id] = std::make_unique<PatchGeometry>(patch.triangle, flat, corners, corners, std::move(weights),
+                                                    std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}});
+  }
+  std::vector<tessellate::Patch> batch;
+  for (std::uint32_t id : displacedIds) batch.push_back(patches_[id]);
+  tessellate::DisplacedPatches displaced;
+  if (!batch.empty()) tessellate::displacePatches(phase_, batch, displaced);
+  tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t k) {
     const tessellate::MicroPatch& micro = displaced.micro[k];
     const tessellate::Patch& patch = batch[k];
     const std::size_t n = micro.points.size();
@@ -174,11 +194,9 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
       positions[i] = glm::vec3(displaced.position(k, static_cast<std::uint32_t>(i)));
       weights[i] = weightsIn(frames, micro.points[i], patch.triangle);
     }
-    std::array<glm::vec3, 3> flat;
-    for (int c = 0; c < 3; ++c) flat[c] = glm::vec3(tessellate::cornerPosition(frames, patch.triangle, patch.corners[c]));
-    resident_[ids[k]] =
-        std::make_unique<PatchGeometry>(patch.triangle, flat, base, std::move(positions), std::move(weights),
-                                        micro.triangles);
+    resident_[displacedIds[k]] = std::make_unique<PatchGeometry>(patch.triangle, flatOf(patch), base,
+                                                                 std::move(positions), std::move(weights),
+                                                                 micro.triangles);
   });
   for (std::uint32_t id : ids) residentBytes_ += resident_[id]->bytes();
   displaced_ += ids.size();

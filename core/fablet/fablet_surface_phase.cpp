@@ -25,9 +25,24 @@ FabletSurfacePhase::FabletSurfacePhase(std::shared_ptr<const tessellate::Surface
       quads_(fablet.reflection.at("surface").at("requires_subgroup_quad").get<bool>()),
       fablet_(fablet.name),
       where_(where),
-      microEdge_(microEdge),
-      inferred_(interval ? inferBound(*interval) : std::numeric_limits<double>::infinity()) {
-  bound_ = std::min(inferred_, userBound.value_or(std::numeric_limits<double>::infinity()));
+      microEdge_(microEdge) {
+  const std::size_t T = frames_->triangleCount();
+  const double user = userBound.value_or(std::numeric_limits<double>::infinity());
+  std::vector<double> own =
+      interval ? inferBounds(*interval) : std::vector<double>(T, std::numeric_limits<double>::infinity());
+  inferred_ = T ? *std::max_element(own.begin(), own.end()) : 0.0;
+  bound_ = std::min(inferred_, user);
+  // Each triangle's bound covers the owners of its edge and corner points:
+  // the largest own bound around each of its corners.
+  std::vector<double> around(frames_->mesh().positions.size(), 0.0);
+  for (std::uint32_t t = 0; t < T; ++t)
+    for (int c = 0; c < 3; ++c) around[frames_->point(t, c)] = std::max(around[frames_->point(t, c)], own[t]);
+  triangleBounds_.resize(T);
+  for (std::uint32_t t = 0; t < T; ++t) {
+    double b = 0;
+    for (int c = 0; c < 3; ++c) b = std::max(b, around[frames_->point(t, c)]);
+    triangleBounds_[t] = std::min(b, bound_);
+  }
   if (!std::isfinite(bound_)) {
     const auto& why = fablet.reflection.at("interval_surface_unavailable");
     throw InputError(where + " field 'fablet'",
@@ -38,10 +53,10 @@ FabletSurfacePhase::FabletSurfacePhase(std::shared_ptr<const tessellate::Surface
   }
 }
 
-double FabletSurfacePhase::inferBound(Kernel& interval) const {
+std::vector<double> FabletSurfacePhase::inferBounds(Kernel& interval) const {
   const std::uint32_t stride = records_.stride();
   const std::size_t T = frames_->triangleCount();
-  double bound = 0;
+  std::vector<double> bounds(T);
   for (std::size_t first = 0; first < T; first += interval.capacity()) {
     const std::size_t count = std::min(interval.capacity(), T - first);
     auto items = interval.words("items");
@@ -55,17 +70,18 @@ double FabletSurfacePhase::inferBound(Kernel& interval) const {
       double squared = 0;
       for (int a = 0; a < 3; ++a) {
         const double lo = std::bit_cast<float>(out[k * 6 + a]), hi = std::bit_cast<float>(out[k * 6 + 3 + a]);
-        if (std::isnan(lo) || std::isnan(hi)) return std::numeric_limits<double>::infinity();
-        squared += std::max(lo * lo, hi * hi);
+        squared += std::isnan(lo) || std::isnan(hi) ? std::numeric_limits<double>::infinity()
+                                                    : std::max(lo * lo, hi * hi);
       }
-      bound = std::max(bound, std::sqrt(squared));
+      // Bounds come from float arithmetic: keep a relative float ulp of slack.
+      bounds[first + k] = std::sqrt(squared) * (1.0 + 1e-6);
     }
   }
-  // Bounds come from float arithmetic: keep a relative float ulp of slack.
-  return bound * (1.0 + 1e-6);
+  return bounds;
 }
 
-void FabletSurfacePhase::displace(std::span<const tessellate::SurfacePoint> points, std::span<glm::dvec3> out) {
+template <class Visit>
+void FabletSurfacePhase::run(std::span<const tessellate::SurfacePoint> points, Visit visit) {
   // With derivatives (texture filtering), each point is lane 0 of a quad
   // whose other lanes step one micropolygon along the owner triangle's
   // edges from corner 0, so quad differences are derivatives per
@@ -91,17 +107,24 @@ void FabletSurfacePhase::displace(std::span<const tessellate::SurfacePoint> poin
     });
     surface_->run(static_cast<std::uint32_t>(count * lanes));
     const auto result = surface_->words("output");
-    for (std::size_t k = 0; k < count; ++k) {
-      const std::uint32_t* r = result.data() + k * lanes * outStride_;
-      out[first + k] = glm::dvec3(std::bit_cast<float>(r[0]), std::bit_cast<float>(r[1]), std::bit_cast<float>(r[2]));
-      if (!std::isfinite(out[first + k].x) || !std::isfinite(out[first + k].y) || !std::isfinite(out[first + k].z)) {
-        const glm::dvec3 at = frames_->position(points[first + k]);
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "at (%.3f, %.3f, %.3f) mm", at.x, at.y, at.z);
-        throw InputError(where_, "fablet " + fablet_ + ", @Surface: the displacement is not a finite number " + buf);
-      }
-    }
+    for (std::size_t k = 0; k < count; ++k) visit(first + k, result.data() + k * lanes * outStride_);
   }
+}
+
+void FabletSurfacePhase::displace(std::span<const tessellate::SurfacePoint> points, std::span<glm::dvec3> out) {
+  run(points, [&](std::size_t i, const std::uint32_t* r) {
+    out[i] = glm::dvec3(std::bit_cast<float>(r[0]), std::bit_cast<float>(r[1]), std::bit_cast<float>(r[2]));
+    if (!std::isfinite(out[i].x) || !std::isfinite(out[i].y) || !std::isfinite(out[i].z)) {
+      const glm::dvec3 at = frames_->position(points[i]);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "at (%.3f, %.3f, %.3f) mm", at.x, at.y, at.z);
+      throw InputError(where_, "fablet " + fablet_ + ", @Surface: the displacement is not a finite number " + buf);
+    }
+  });
+}
+
+void FabletSurfacePhase::outputs(std::span<const tessellate::SurfacePoint> points, std::span<std::uint32_t> out) {
+  run(points, [&](std::size_t i, const std::uint32_t* r) { std::copy_n(r, outStride_, out.data() + i * outStride_); });
 }
 
 }  // namespace openfab::fablet

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/fablet/kernel.h"
 #include "core/fablet/surface_records.h"
@@ -31,17 +32,30 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
 
   const tessellate::SurfaceFrames& frames() const override { return *frames_; }
   double bound() const override { return bound_; }
+  double triangleBound(std::uint32_t t) const override { return triangleBounds_[t]; }
   double microEdge() const override { return microEdge_; }
   // Throws an InputError naming the object and the point when the fablet
   // returns a displacement that is not a finite number.
   void displace(std::span<const tessellate::SurfacePoint> points, std::span<glm::dvec3> out) override;
+
+  // The kernel's whole output record (outputStride() words: the
+  // displacement, then the out varyings) at each point, each run as a
+  // micro vertex there would be: what @nearest surface outputs read.
+  std::uint32_t outputStride() const { return outStride_; }
+  void outputs(std::span<const tessellate::SurfacePoint> points, std::span<std::uint32_t> out);
 
   // The bound the interval kernel inferred (infinity without one).
   double inferredBound() const { return inferred_; }
   std::size_t bytes() const { return surface_->bytes(); }
 
  private:
-  double inferBound(Kernel& interval) const;
+  // The interval kernel's bound of each base triangle's displacement
+  // (infinity where it has none).
+  std::vector<double> inferBounds(Kernel& interval) const;
+  // Runs the kernel on `points` a dispatch at a time; visit(i, record)
+  // sees point i's output record.
+  template <class Visit>
+  void run(std::span<const tessellate::SurfacePoint> points, Visit visit);
 
   std::shared_ptr<const tessellate::SurfaceFrames> frames_;
   SurfaceRecords records_;
@@ -52,6 +66,7 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
   double microEdge_;
   double inferred_;
   double bound_;
+  std::vector<double> triangleBounds_;
 };
 
 }  // namespace openfab::fablet

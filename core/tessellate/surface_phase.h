@@ -4,6 +4,7 @@
 // runtime implements it by running a fablet's @Surface kernel; the engine
 // tessellates, displaces and voxelizes with it, and never needs to know
 // about kernels.
+#include <cstdint>
 #include <memory>
 #include <span>
 
@@ -25,6 +26,13 @@ class SurfacePhase {
   // clamps longer displacements to it so its streaming stays conservative.
   // 0 means the surface is not displaced.
   virtual double bound() const = 0;
+
+  // A bound of the displacement of every micro vertex of base triangle t
+  // (mm, at most bound()). Points on t's edges and corners are displaced
+  // as their owners (surface_frames.h), which may be the triangles around
+  // t's corners, so it covers those too. 0 means every micro vertex of t
+  // stays where it is: t's micro geometry is t itself.
+  virtual double triangleBound(std::uint32_t t) const = 0;
 
   // The micropolygon edge length the phase evaluates for (its derivative
   // quads span one micropolygon, which sets texture filter widths).

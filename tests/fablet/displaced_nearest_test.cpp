@@ -75,17 +75,12 @@ Bumpy bumpyBunny() {
   return b;
 }
 
-TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
-  Bumpy b = bumpyBunny();
-  tessellate::SurfacePhase& phase = *b.stage->surfacePhase();
-  const auto tris = allMicroTriangles(phase);
-  ASSERT_GT(tris.size(), 20000u);
-  const voxel::VoxelFrame frame = engine::frameOf(b.world.printer);
-  // Chunks as the stream prepares them: whole runs along x through the
-  // bunny at three heights (deep voxels, with long candidate lists); then
-  // voxels near the surface low down, high up, and low again (short lists,
-  // so a small cache evicts what the next chunk needs); then voxels well
-  // outside.
+// Voxels to probe, in chunks as the stream prepares them: whole runs along
+// x through the bunny at three heights (deep voxels, with long candidate
+// lists); then voxels near the surface low down, high up, and low again
+// (short lists, so a small cache evicts what the next chunk needs); then
+// voxels well outside.
+std::vector<std::vector<glm::ivec3>> probeChunks(const std::vector<std::array<glm::vec3, 3>>& tris) {
   std::vector<std::vector<glm::ivec3>> chunks(7);
   for (int c = 0; c < 3; ++c)
     for (int x = 20; x < 105; ++x) chunks[c].push_back({x, 62, 25 + 20 * c});
@@ -99,6 +94,13 @@ TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
       if (c == 4 ? v.z >= 60 : v.z < 30) chunks[c].push_back(v);
     }
   for (int i = 0; i < 200; ++i) chunks[6].push_back({random(0, 125), random(0, 125), random(80, 120)});
+  return chunks;
+}
+
+// The brute-force distance of every probe.
+std::vector<std::vector<float>> bruteForce(const std::vector<std::array<glm::vec3, 3>>& tris,
+                                           const std::vector<std::vector<glm::ivec3>>& chunks,
+                                           const voxel::VoxelFrame& frame) {
   std::vector<std::vector<float>> expected(chunks.size());
   for (std::size_t c = 0; c < chunks.size(); ++c) {
     expected[c].resize(chunks[c].size());
@@ -107,6 +109,17 @@ TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
       expected[c][i] = bruteForce(tris, glm::vec3(frame.centreMm(v.x, 0), frame.centreMm(v.y, 1), frame.centreMm(v.z, 2)));
     });
   }
+  return expected;
+}
+
+TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
+  Bumpy b = bumpyBunny();
+  tessellate::SurfacePhase& phase = *b.stage->surfacePhase();
+  const auto tris = allMicroTriangles(phase);
+  ASSERT_GT(tris.size(), 20000u);
+  const voxel::VoxelFrame frame = engine::frameOf(b.world.printer);
+  const std::vector<std::vector<glm::ivec3>> chunks = probeChunks(tris);
+  const std::vector<std::vector<float>> expected = bruteForce(tris, chunks, frame);
   const float tolerance = 0.25f * 0.4f;  // a quarter of the voxel
   std::vector<float> first;
   std::uint64_t displaced = 0;
@@ -162,6 +175,43 @@ TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
     }
     first = got;
     displaced = nearest.patchesDisplaced();
+  }
+}
+
+TEST(DisplacedNearest, FlatTrianglesAreSearchedAsThemselves) {
+  // Bumps on the bunny's upper half only: triangles whose whole one-ring
+  // lies below the cut have bound 0 and are searched as their flat
+  // triangle, not as micro triangles; the answers still match brute force
+  // over every micro triangle.
+  const auto path = test::writeFablet("UpperBumps.ofl",
+                                      "fablet UpperBumps { @uniform { Material body; }\n"
+                                      "@Surface(@varying { SurfaceAttributes attr }) {\n"
+                                      "  float3 p = attr.position;\n"
+                                      "  if (p.z < 24.0) { return float3(0.0); }\n"
+                                      "  return attr.n * (0.8 * max(sin(2.1 * p.x) * sin(2.1 * p.y) * sin(2.1 * p.z), 0.0)); }\n"
+                                      "@Volume(@varying { VolumeAttributes attr }) {\n"
+                                      "  MaterialComposition mc; mc.Set(body, 1); return mc; } }\n");
+  world::FabWorld w = testing::emptyWorld(63.5, 0.4, {50, 50, 50});
+  w.addObject(fabletObject(w, "bunny-closed-6k.obj", {0, 30, 0}, {25, 25, 18}, path, {{"body", "a"}}));
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  tessellate::SurfacePhase& phase = *stage->surfacePhase();
+  int flat = 0;
+  for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t) flat += phase.triangleBound(t) == 0;
+  ASSERT_GT(flat, 1000);
+  ASSERT_LT(flat, int(phase.frames().triangleCount()) - 1000);
+  const auto tris = allMicroTriangles(phase);
+  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
+  const std::vector<std::vector<glm::ivec3>> chunks = probeChunks(tris);
+  const std::vector<std::vector<float>> expected = bruteForce(tris, chunks, frame);
+  DisplacedNearest nearest(phase, frame);
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    nearest.prepare(chunks[c]);
+    for (std::size_t i = 0; i < chunks[c].size(); ++i) {
+      const glm::ivec3& v = chunks[c][i];
+      const float e = expected[c][i], d = nearest.query(v).distance;
+      ASSERT_GE(d, e - 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
+      ASSERT_LE(d, e + 0.25f * 0.4f + 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
+    }
   }
 }
 

@@ -15,6 +15,7 @@
 #include "core/geometry/mesh_reader.h"
 #include "core/tessellate/displaced_patches.h"
 #include "core/tessellate/micro_patch.h"
+#include "core/world/shape_attributes.h"
 #include "core/world/transform.h"
 #include "tests/fablet/fablet_test_support.h"
 #include "tests/support/test_worlds.h"
@@ -222,6 +223,51 @@ world::FabWorld amber(bool withInsect, bool withAmber) {
   }
   if (withAmber) testing::addObject(w, "amber", testing::boxMesh({10, 10, 0}, {50, 50, 24}), 1);
   return w;
+}
+
+// The voxel bounds of a box, as placement makes them.
+std::tuple<int, int, int, int, int, int> voxelBounds(const geometry::Box3& box, const world::FabWorld& w) {
+  engine::PlacedObject p;
+  p.setBounds(box, engine::frameOf(w.printer), w.printer);
+  const engine::VoxelBounds& b = p.bounds;
+  return {b.colLo, b.colHi, b.rowLo, b.rowHi, b.layerLo, b.layerHi};
+}
+
+TEST(Displacement, TheDisplacedBoxHasTheVoxelsOfAllTheMicroGeometry) {
+  // A MagicPostcard whose back relief reaches its bound all over the
+  // border and touches the build plate, and a bumpy sphere: the box pass
+  // skips patches that cannot move a face across a voxel centre, yet its
+  // voxel bounds are those of every displaced micro triangle.
+  world::FabWorld card = testing::emptyWorld(100, 0.1, {40, 40, 10});
+  card.textures.push_back({"spot", kSamples + "/meshes/spot_texture.png", 1024, 1024, 3});
+  geometry::TriangleMesh mesh = testing::boxMesh({0, 0, 0}, {20, 20, 1.5});
+  world::applyAttributeRules(nlohmann::json::parse(R"({"uv": {"project": "xy"},
+      "face": {"by_normal": [[0, 0, 1], [0, 0, -1]], "otherwise": 2}})"), "card", mesh);
+  world::Object o;
+  o.name = "postcard";
+  o.shape = card.addShape("card", std::move(mesh));
+  o.transform = world::composeTransform(glm::dvec3(1), glm::dvec3(0), {5, 5, 1});
+  o.fablet = world::FabletBinding{kSamples + "/fablets/MagicPostcard.ofl",
+                                  {{"border", {0.05, 0.05}}, {"textureDepth", 0.3}, {"maxThickness", 1.0},
+                                   {"fg", "spot"}, {"bg", "spot"}, {"white", "a"}, {"black", "b"}},
+                                  std::nullopt};
+  card.addObject(o);
+  world::FabWorld bumpy = testing::emptyWorld(150, 25.4 / 150, {40, 40, 40});
+  bumpy.addObject(fabletObject(bumpy, "ball", "icosphere.obj", 10, {20, 20, 20}, "Bumps.ofl",
+                               {{"body", "a"}, {"height", 0.6}, {"period", 3.0}}));
+  for (const world::FabWorld* w : {&card, &bumpy}) {
+    const auto placed = engine::placeObjects(*w, engine::frameOf(w->printer), runtime()->stageFactory());
+    ASSERT_EQ(placed.size(), 1u);
+    ASSERT_TRUE(placed[0].displaced);
+    geometry::Box3 all;
+    placed[0].displaced->forEachTriangleFromAbove([](const geometry::Box3&) { return true; },
+                                                 [&](engine::DisplacedSurface::TriangleBatch batch) {
+                                                   for (const auto& t : batch)
+                                                     for (const auto& p : t) all.extend(p);
+                                                 });
+    EXPECT_EQ(voxelBounds(placed[0].box, *w), voxelBounds(all, *w)) << w->objects[0].name;
+  }
+  EXPECT_NEAR(engine::placeObjects(card, engine::frameOf(card.printer), runtime()->stageFactory())[0].box.lo.z, 0.0, 1e-6);
 }
 
 TEST(Displacement, AnInsectInsideItsAmberSkipsTheExactBoxPass) {
