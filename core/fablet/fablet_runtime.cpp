@@ -102,9 +102,6 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
   auto frames = std::make_shared<const tessellate::SurfaceFrames>(mesh, placedMm);
   const bool usesDistance = r.at("uses_distance").get<bool>();
   const bool usesNearest = r.at("uses_nearest").get<bool>();
-  auto surfaceKernel = [&](std::size_t elements) {
-    return std::make_unique<Kernel>(gpu, *fablet, "surface", elements, uniforms, textures.texels);
-  };
   std::unique_ptr<FabletSurfacePhase> displacement;
   if (fablet->surface) {
     // Interval bounds run once per base triangle; micro vertices run as
@@ -117,18 +114,14 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
     // Half the smallest voxel side: the tessellator's stitching strips stay
     // within twice its target, so no micropolygon edge exceeds the voxel.
     const double microEdge = 0.5 * std::min({frame.voxelSizeMm[0], frame.voxelSizeMm[1], frame.voxelSizeMm[2]});
-    displacement = std::make_unique<FabletSurfacePhase>(frames, *fablet, surfaceKernel(std::size_t(1) << 16),
-                                                        std::move(interval), microEdge,
-                                                        object.fablet->displacementBoundMm, where);
+    auto surface = std::make_unique<Kernel>(gpu, *fablet, "surface", std::size_t(1) << 16, uniforms, textures.texels);
+    displacement = std::make_unique<FabletSurfacePhase>(frames, *fablet, std::move(surface), std::move(interval),
+                                                        microEdge, object.fablet->displacementBoundMm, where);
   }
   const bool queriesNearest = usesDistance || usesNearest;
   std::shared_ptr<const NearestSurface> surface;
   std::shared_ptr<const NearestAttributes> attributes;
-  if (usesNearest) {
-    std::unique_ptr<Kernel> kernel;
-    if (fablet->surface) kernel = surfaceKernel(std::min(options_.voxelsPerDispatch, 4 * mesh.triangles.size()));
-    attributes = std::make_shared<const NearestAttributes>(*fablet, *frames, kernel.get(), where);
-  }
+  if (usesNearest) attributes = std::make_shared<const NearestAttributes>(*fablet, *frames, where);
   // A displaced surface answers nearest queries from its micro geometry
   // (displaced_nearest.h); the base mesh's BVH is for the others.
   if (queriesNearest && !(displacement && displacement->bound() > 0))

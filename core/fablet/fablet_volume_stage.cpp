@@ -1,7 +1,9 @@
 #include "core/fablet/fablet_volume_stage.h"
 
 #include <bit>
+#include <cmath>
 #include <cstring>
+#include <numeric>
 
 #include <tbb/parallel_for.h>
 
@@ -52,7 +54,20 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
     pieces.clear();
     inChunk = 0;
   };
-  for (std::size_t s = 0; s < batch.spans.size(); ++s) {
+  // Exact queries everywhere (no distance band) go row by row through all
+  // of the slab's layers: a deep voxel reaches surface far from its layer,
+  // so each layer alone would need most of the surface's patches, and the
+  // patch cache would displace them again for every layer (the 60 mm
+  // MagicPostcard: 129 s in layer order, 23 s in row order). Within a band
+  // queries stay near their layer, and layer order measured 6 % faster
+  // (Spikes at 6 inches).
+  std::vector<std::size_t> order(batch.spans.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  if (nearest_ && !std::isfinite(use_.exactness.band))
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return batch.spans[a].row < batch.spans[b].row;
+    });
+  for (std::size_t s : order) {
     const engine::VoxelSpan& span = batch.spans[s];
     for (std::int32_t x = span.x0; x < span.x1;) {
       const std::int32_t n = static_cast<std::int32_t>(std::min<std::size_t>(span.x1 - x, capacity - inChunk));
@@ -65,7 +80,8 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
   if (inChunk > 0) flush();
 }
 
-void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piece& piece) {
+void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piece& piece,
+                                    tessellate::SurfacePoint* bases) {
   const engine::VoxelSpan& span = batch.spans[piece.span];
   const engine::SlabInfo& slab = batch.slab;
   const std::uint32_t stride = kernel_->elementWords("nearest");
@@ -91,7 +107,8 @@ void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piec
       // The voxel is one the object owns, so it is inside: distance <= 0.
       r[3] = std::bit_cast<std::uint32_t>(-hit.distance);
     }
-    if (attributes_) attributes_->write(hit, r);
+    if (attributes_) attributes_->writeMeshAttributes(hit, r);
+    if (bases) bases[x - piece.x0] = {hit.triangle, glm::dvec3(hit.weights)};
   }
 }
 
@@ -100,6 +117,10 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
   const engine::SlabInfo& slab = batch.slab;
   std::int32_t* items = reinterpret_cast<std::int32_t*>(kernel_->words("items").data());
   const bool nearest = nearest_ != nullptr;
+  const bool surfaceOutputs = attributes_ && attributes_->readsSurfaceOutputs();
+  const std::uint32_t nearestStride = nearest ? kernel_->elementWords("nearest") : 0;
+  std::vector<tessellate::SurfacePoint> bases;
+  std::vector<std::uint32_t> outputs;
   // Nearest queries go a group of pieces at a time: what one group's
   // voxels reach (cells, displaced patches) is what the nearest-surface
   // caches must hold at once, so groups bound their memory.
@@ -108,6 +129,7 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
     std::size_t end = g + 1, count = length(g);
     if (!nearest) end = pieces.size();
     while (end < pieces.size() && count + length(end) <= kNearestGroup) count += length(end++);
+    if (surfaceOutputs) bases.resize(count);
     if (nearest) {
       // One voxel per cell a piece crosses is enough to name the cells.
       std::vector<glm::ivec3> corners;
@@ -130,8 +152,18 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
         item[2] = slab.firstLayer + span.layer;
         item[3] = 0;
       }
-      if (nearest) fillNearest(batch, piece);
+      if (nearest) fillNearest(batch, piece, surfaceOutputs ? bases.data() + (piece.first - pieces[g].first) : nullptr);
     });
+    if (surfaceOutputs) {
+      // @Surface at each voxel's nearest base point, a group at a time.
+      const std::uint32_t stride = displacement_->outputStride();
+      outputs.resize(count * stride);
+      displacement_->outputs(std::span(bases).first(count), outputs);
+      std::uint32_t* records = kernel_->words("nearest").data() + pieces[g].first * nearestStride;
+      tbb::parallel_for(std::size_t(0), count, [&](std::size_t i) {
+        attributes_->writeSurfaceOutputs(outputs.data() + i * stride, records + i * nearestStride);
+      });
+    }
     g = end;
   }
 

@@ -12,7 +12,9 @@
 //      when the fablet displaces the surface, from its micro geometry
 //      (displaced_nearest.h), a group of 2^15 voxels at a time so that what
 //      the nearest caches must hold at once stays bounded; only voxels
-//      within the fablet's distance band get exact answers,
+//      within the fablet's distance band get exact answers; @nearest
+//      surface outputs come from running @Surface at each voxel's nearest
+//      base point (nearest_attributes.h),
 //   3. runs the kernel on the device (a GPU, or lavapipe on the CPU),
 //   4. copies the compositions into the slab's mixture grid.
 // Voxels are processed in span order and every step is a pure function of
@@ -67,7 +69,9 @@ class FabletVolumeStage final : public engine::VolumeStage {
   };
   void runChunk(const engine::VolumeBatch& batch, const std::vector<Piece>& pieces, std::size_t voxels,
                 engine::MixtureGrid& out);
-  void fillNearest(const engine::VolumeBatch& batch, const Piece& piece);
+  // Fills the piece's nearest records; with `bases`, also each voxel's
+  // nearest base point (for @nearest surface outputs).
+  void fillNearest(const engine::VolumeBatch& batch, const Piece& piece, tessellate::SurfacePoint* bases);
 
   std::unique_ptr<Kernel> kernel_;
   int capacity_;

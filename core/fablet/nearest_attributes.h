@@ -3,47 +3,56 @@
 // surface point (docs/openfl.md §3, "Matching surface outputs to volume
 // inputs"): a surface output of the fablet's @Surface, or a mesh attribute.
 //
-// Surface outputs come from running the @Surface kernel on every triangle
-// corner, with the triangle as a 2x2 quad (its three corners plus the
-// fourth corner of the parallelogram they span), so texture filter widths
-// follow the triangle's size. They are read on the base (undisplaced)
-// surface; docs/fablet-runtime.md says why.
+// A hit names a point of the base surface: its triangle and barycentric
+// weights (for a displaced surface, the base point under the nearest
+// displaced point). Mesh attributes are linear over a base triangle, so
+// they are kept per corner and interpolated with the weights; integer
+// varyings (face tags) take the corner with the largest weight, since a tag
+// cannot be averaged.
 //
-// Values are kept per corner and interpolated at the nearest point with its
-// barycentric weights; integer varyings (face tags) take the value of the
-// corner with the largest weight, since a tag cannot be averaged.
+// Surface outputs are not linear: a texture read or a procedural pattern
+// varies within a base triangle. They come from running @Surface at the
+// hit's base point itself, as the surface phase runs it on a micro vertex
+// (fablet_surface_phase.h: same quad, same filter widths), so a hit on a
+// micro vertex reads exactly what that vertex computed.
 #include <cstdint>
-#include <memory>
 #include <string>
 #include <vector>
 
-#include <glm/vec3.hpp>
-
-#include "core/fablet/kernel.h"
 #include "core/fablet/nearest_surface.h"
-#include "core/fablet/surface_records.h"
+#include "core/openfl/compiler.h"
 #include "core/tessellate/surface_frames.h"
 
 namespace openfab::fablet {
 
 class NearestAttributes {
  public:
-  // `surface` is the @Surface kernel when the fablet has one. Errors name
-  // `where` (the object).
-  NearestAttributes(const openfl::CompiledFablet& fablet, const tessellate::SurfaceFrames& frames, Kernel* surface,
+  // Errors (a mesh attribute the shape lacks) name `where` (the object).
+  NearestAttributes(const openfl::CompiledFablet& fablet, const tessellate::SurfaceFrames& frames,
                     const std::string& where);
 
-  // Writes every @nearest varying of one voxel's nearest record.
-  void write(const NearestPoint& hit, std::uint32_t* record) const;
+  // Writes the mesh-attribute varyings of one voxel's nearest record.
+  void writeMeshAttributes(const NearestPoint& hit, std::uint32_t* record) const;
+
+  // Whether a varying reads a surface output; then the caller runs
+  // @Surface at the hit's base point and passes its output record here.
+  bool readsSurfaceOutputs() const { return !fromSurface_.empty(); }
+  void writeSurfaceOutputs(const std::uint32_t* output, std::uint32_t* record) const;
 
  private:
-  struct Varying {
+  struct MeshVarying {
     std::uint32_t offsetWords = 0;
     int components = 1;
     bool integer = false;
     std::vector<std::uint32_t> corners;  // components words per corner
   };
-  std::vector<Varying> varyings_;
+  struct SurfaceVarying {
+    std::uint32_t offsetWords = 0;  // in the nearest record
+    std::uint32_t outputWords = 0;  // in @Surface's output record
+    int components = 1;
+  };
+  std::vector<MeshVarying> fromMesh_;
+  std::vector<SurfaceVarying> fromSurface_;
 };
 
 }  // namespace openfab::fablet

@@ -1,12 +1,17 @@
 // Fablets that read the surface: MagicPostcard's front face takes the
-// foreground image down to textureDepth (thesis §5.1), and @nearest uv on
-// the textured spot mesh equals the brute-force nearest uv.
+// foreground image down to textureDepth (thesis §5.1), @nearest uv on the
+// textured spot mesh equals the brute-force nearest uv, and a @nearest
+// surface output is @Surface run at the nearest base point, on a flat and
+// on a displaced surface.
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <fstream>
+#include <span>
 
 #include "core/engine/render.h"
+#include "core/fablet/displaced_nearest.h"
 #include "core/fablet/fablet_runtime.h"
 #include "core/fablet/nearest_surface.h"
 #include "core/fablet/texture_binding.h"
@@ -140,66 +145,144 @@ TEST(FabletRender, NearestQueriesGiveTheSameBytesOnOneAndTwoThreads) {
   EXPECT_EQ(test::render(w, 1, "floyd-steinberg")->layers(), test::render(w, 2, "floyd-steinberg")->layers());
 }
 
-TEST(FabletRender, NearestUvOnTheSpotMeshMatchesBruteForce) {
-  // The nearest u comes back as material a's share.
-  const auto path = test::writeFablet("uv.ofl", "fablet Uv { @uniform { Material a; Material b; }\n"
-                         "@Volume(@varying { VolumeAttributes attr, @nearest float2 uv }) {\n"
-                         "  MaterialComposition mc; mc.Set(a, uv.x); mc.Set(b, 1.0 - uv.x); return mc; } }\n");
+// The world's one object, placed in a 40 mm build volume at 100 DPI with
+// 0.254 mm layers, bound to `fablet` (materials a and b).
+world::FabWorld oneObjectWorld(geometry::TriangleMesh mesh, double scale, const std::string& fablet) {
   world::FabWorld w = testing::emptyWorld(100, 0.254, {40, 40, 40});
   world::Object o;
-  o.name = "spot";
-  o.shape = w.addShape("spot", geometry::readMeshFile(kSamples + "/meshes/spot.obj"));
-  o.transform = world::composeTransform(glm::dvec3(15), glm::dvec3(0), {20, 20, 20});
-  o.fablet = world::FabletBinding{path, {{"a", "a"}, {"b", "b"}}, std::nullopt};
+  o.name = "object";
+  o.shape = w.addShape("shape", std::move(mesh));
+  o.transform = world::composeTransform(glm::dvec3(scale), glm::dvec3(0), {20, 20, 20});
+  o.fablet = world::FabletBinding{fablet, {{"a", "a"}, {"b", "b"}}, std::nullopt};
   w.addObject(o);
-  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  return w;
+}
 
-  // Brute force over the placed mesh.
-  const auto& mesh = *w.shapes[0].mesh;
-  const geometry::CornerAttribute* uv = mesh.findAttribute("uv");
-  ASSERT_NE(uv, nullptr);
-  std::vector<glm::vec3> placed;
-  for (const auto& p : w.placedPositions(w.objects[0])) placed.emplace_back(p);
-
+// Runs `stage` on 25 rows of 80 voxels through the middle of the build
+// volume and calls check(voxel, its centre, material a's share) for each.
+template <class Check>
+void forSampledVoxels(engine::VolumeStage& stage, const world::FabWorld& w, Check check) {
   engine::SlabInfo slab;
   slab.columns = 80;
   slab.rows = 1;
   slab.layers = 1;
   slab.originColumn = 40;
   slab.frame = engine::frameOf(w.printer);
-  int checked = 0, agree = 0;
   for (int row = 60; row < 100; row += 8)
     for (int layer = 60; layer < 100; layer += 8) {
       slab.originRow = row;
       slab.firstLayer = layer;
       const std::vector<engine::VoxelSpan> spans = {{0, 0, 0, slab.columns}};
       engine::MixtureGrid mixtures(slab.voxelCount(), 2);
-      stage->evaluate({slab, spans}, mixtures);
+      stage.evaluate({slab, spans}, mixtures);
       for (int x = 0; x < slab.columns; ++x) {
-        const glm::vec3 p(slab.frame.centreMm(slab.originColumn + x, 0), slab.frame.centreMm(row, 1),
-                          slab.frame.centreMm(layer, 2));
-        NearestPoint best;
-        for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
-          const auto& tri = mesh.triangles[t];
-          NearestPoint c = NearestSurface::closestOnTriangle(p, placed[tri[0]], placed[tri[1]], placed[tri[2]]);
-          if (c.distance < best.distance) {
-            c.triangle = t;
-            best = c;
-          }
-        }
-        float u = 0;
-        for (int c = 0; c < 3; ++c) u += best.weights[c] * std::bit_cast<float>(uv->corner(best.triangle, c)[0]);
-        float got = 0;
+        const glm::ivec3 v(slab.originColumn + x, row, layer);
+        const glm::vec3 p(slab.frame.centreMm(v.x, 0), slab.frame.centreMm(v.y, 1), slab.frame.centreMm(v.z, 2));
+        float share = 0;
         for (int e = 0; e < mixtures.size(x); ++e)
-          if (mixtures.materials(x)[e] == 1) got = mixtures.quantities(x)[e];
-        ++checked;
-        agree += std::abs(got - u) < 1e-3f;
+          if (mixtures.materials(x)[e] == 1) share = mixtures.quantities(x)[e];
+        check(v, p, share);
       }
     }
+}
+
+// The nearest point to p of the world's one placed mesh, by brute force.
+NearestPoint bruteNearest(const world::FabWorld& w, const glm::vec3& p) {
+  const auto& mesh = *w.shapes[0].mesh;
+  const auto placed = w.placedPositions(w.objects[0]);
+  NearestPoint best;
+  for (std::uint32_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    NearestPoint c = NearestSurface::closestOnTriangle(p, glm::vec3(placed[tri[0]]), glm::vec3(placed[tri[1]]),
+                                                      glm::vec3(placed[tri[2]]));
+    if (c.distance < best.distance) {
+      c.triangle = t;
+      best = c;
+    }
+  }
+  return best;
+}
+
+// A surface output that varies within every base triangle, and a volume
+// phase that returns it as material a's share.
+float wave(const glm::vec3& q) { return 0.5f + 0.5f * std::sin(1.3f * q.x) * std::cos(0.9f * q.y + 0.4f * q.z); }
+// `file` differs per test: CTest runs tests in parallel.
+std::filesystem::path waveFablet(const std::string& file, const std::string& displacement) {
+  return test::writeFablet(file, "fablet Wave { @uniform { Material a; Material b; }\n"
+                           "@Surface(@varying { SurfaceAttributes attr, out float wave }) {\n"
+                           "  wave = 0.5 + 0.5 * sin(1.3 * attr.position.x) * cos(0.9 * attr.position.y + 0.4 * attr.position.z);\n"
+                           "  return " + displacement + "; }\n"
+                           "@Volume(@varying { VolumeAttributes attr, @nearest float wave }) {\n"
+                           "  MaterialComposition mc; mc.Set(a, wave); mc.Set(b, 1.0 - wave); return mc; } }\n");
+}
+
+TEST(FabletRender, NearestUvOnTheSpotMeshMatchesBruteForce) {
+  // The nearest u comes back as material a's share.
+  const auto path = test::writeFablet("uv.ofl", "fablet Uv { @uniform { Material a; Material b; }\n"
+                         "@Volume(@varying { VolumeAttributes attr, @nearest float2 uv }) {\n"
+                         "  MaterialComposition mc; mc.Set(a, uv.x); mc.Set(b, 1.0 - uv.x); return mc; } }\n");
+  const world::FabWorld w = oneObjectWorld(geometry::readMeshFile(kSamples + "/meshes/spot.obj"), 15, path);
+  const geometry::CornerAttribute* uv = w.shapes[0].mesh->findAttribute("uv");
+  ASSERT_NE(uv, nullptr);
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  int checked = 0, agree = 0;
+  forSampledVoxels(*stage, w, [&](const glm::ivec3&, const glm::vec3& p, float share) {
+    const NearestPoint best = bruteNearest(w, p);
+    float u = 0;
+    for (int c = 0; c < 3; ++c) u += best.weights[c] * std::bit_cast<float>(uv->corner(best.triangle, c)[0]);
+    ++checked;
+    agree += std::abs(share - u) < 1e-3f;
+  });
   EXPECT_EQ(checked, 25 * 80);
   // Equidistant triangles on different sides of a texture seam may give
   // different uv; those are rare.
   EXPECT_GE(agree, checked * 0.99) << agree << " of " << checked;
+}
+
+TEST(FabletRender, NearestSurfaceOutputIsTheSurfacePhaseAtTheNearestPoint) {
+  // On the box's 12 triangles, values interpolated from the corners would
+  // miss the wave: @nearest must read @Surface run at the nearest point.
+  const world::FabWorld w = oneObjectWorld(testing::boxMesh({-1, -1, -1}, {1, 1, 1}), 8, waveFablet("flat-wave.ofl", "float3(0.0)"));
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  const auto& mesh = *w.shapes[0].mesh;
+  const auto placed = w.placedPositions(w.objects[0]);
+  int checked = 0, agree = 0;
+  double largestCornerError = 0;
+  forSampledVoxels(*stage, w, [&](const glm::ivec3&, const glm::vec3& p, float share) {
+    const NearestPoint best = bruteNearest(w, p);
+    ++checked;
+    agree += std::abs(share - wave(best.point)) < 2e-3f;
+    float interpolated = 0;
+    for (int c = 0; c < 3; ++c) interpolated += best.weights[c] * wave(glm::vec3(placed[mesh.triangles[best.triangle][c]]));
+    largestCornerError = std::max(largestCornerError, double(std::abs(interpolated - wave(best.point))));
+  });
+  EXPECT_EQ(checked, 25 * 80);
+  // The test tells the two apart: corner interpolation is far off.
+  EXPECT_GT(largestCornerError, 0.2);
+  // Voxels equidistant from two faces may take either; those are few.
+  EXPECT_GE(agree, checked * 0.98) << agree << " of " << checked;
+}
+
+TEST(FabletRender, NearestSurfaceOutputOfADisplacedSurfaceIsReadAtTheBasePointUnderTheHit) {
+  // Displaced outwards by a relief, so nearest points are on micro
+  // geometry; the output is @Surface at the base point under the hit.
+  const world::FabWorld w = oneObjectWorld(testing::sphereMesh({0, 0, 0}, 1, 8), 8,
+                                           waveFablet("displaced-wave.ofl", "attr.n * (0.4 + 0.3 * sin(2.0 * attr.position.x))"));
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  tessellate::SurfacePhase* phase = stage->surfacePhase();
+  ASSERT_NE(phase, nullptr);
+  ASSERT_GT(phase->bound(), 0.5);
+  DisplacedNearest reference(*phase, engine::frameOf(w.printer));
+  int checked = 0, agree = 0;
+  forSampledVoxels(*stage, w, [&](const glm::ivec3& v, const glm::vec3&, float share) {
+    reference.prepare(std::span(&v, 1));
+    const NearestPoint hit = reference.query(v);
+    const glm::vec3 base(phase->frames().position({hit.triangle, glm::dvec3(hit.weights)}));
+    ++checked;
+    agree += std::abs(share - wave(base)) < 2e-3f;
+  });
+  EXPECT_EQ(checked, 25 * 80);
+  EXPECT_GE(agree, checked * 0.98) << agree << " of " << checked;
 }
 
 TEST(FabletRender, MissingMeshAttributeIsNamed) {
