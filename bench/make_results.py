@@ -84,6 +84,15 @@ if studio:
     lines += ["## Studio", "",
               f"Edit to slice, {studio['object']}, {studio['dpi']} DPI: median "
               f"{studio['edit_to_slice_ms']['median']:.0f} ms after the typing pause (target {studio['target_ms']} ms).", ""]
+jump = load("studio_jump.json")
+if jump:
+    lines += ["Far slider jumps (a layer not prefetched; median of 6): the print placed once per world state "
+              "and kept, against placed again for each slice (same run).", "",
+              "| world | layers | placement ms | jump ms, session | jump ms, placed each slice |", "|---|---|---|---|---|"]
+    for w in jump["worlds"]:
+        lines.append(f"| {w['world']} | {w['layers']} | {w['placement_ms']:.0f} | "
+                     f"{w['jump_ms_session']['median']:.0f} | {w['jump_ms_placed_each_slice']['median']:.0f} |")
+    lines.append("")
 dither = load("dither.json")
 if dither:
     lines += ["## Dithering", "", "See `bench/results/dither.json` and docs/dithering.md "

@@ -21,7 +21,7 @@ add_library(openfab_ui STATIC
   preview/fablet_runtime.cpp
   preview/mixture_recorder.cpp
   preview/slice_capture_sink.cpp
-  preview/render_slice.cpp
+  preview/preview_session.cpp
   preview/slice_preview.cpp
   preview/slice_images.cpp
   preview/voxel_readout.cpp

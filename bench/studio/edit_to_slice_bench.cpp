@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/common/atomic_file.h"
+#include "bench/studio/report.h"
 #include "core/world/world_file.h"
 #include "ui/editor/fablet_compiler.h"
 #include "ui/editor/fablet_editor.h"
@@ -143,10 +143,6 @@ int main(int argc, char** argv) {
       {"including_typing_pause_ms", summary(withPause)},
       {"target_ms", 250},
       {"meets_target", total["median"].get<double>() <= 250}};
-  const std::string text = report.dump(2) + "\n";
-  if (out.empty())
-    std::fputs(text.c_str(), stdout);
-  else
-    writeFileAtomically(out, text);
+  bench::writeReport(report, out);
   return 0;
 }

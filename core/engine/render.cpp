@@ -57,44 +57,84 @@ struct LayerScratch {
 // Owner bytes per voxel of the per-thread layer scratch.
 constexpr std::size_t kOwnerBytes = sizeof(std::uint16_t);
 
-class Renderer {
- public:
-  Renderer(const world::FabWorld& world, const RenderOptions& options, output::SliceSink& sink, MemoryLedger& ledger)
-      : world_(world), options_(options), sink_(sink), ledger_(ledger) {}
+}  // namespace
 
-  output::RenderStats run() {
-    const auto start = Clock::now();
-    const voxel::VoxelFrame frame = frameOf(world_.printer);
-    objects_ = placeObjects(world_, frame, options_.stages, options_.cancel);
+// A print placed once: objects, extent, support map and the stages with
+// their caches. Each render() streams one range of layers with its own
+// ditherer, buffers and sink, so what it outputs does not depend on the
+// ranges rendered before.
+class PrintSession::Impl {
+ public:
+  Impl(const world::FabWorld& world, const RenderOptions& options, MemoryLedger& ledger)
+      : world_(world), options_(options), ledger_(ledger), start_(Clock::now()), frame_(frameOf(world.printer)),
+        arena_(std::max(options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency()), 1)) {
+    arena_.execute([&] { place(); });
+  }
+
+  int layerCount() const { return static_cast<int>(extent_.layerCount()); }
+  Clock::time_point opened() const { return start_; }
+
+  // Times count from `since`.
+  output::RenderStats render(std::optional<std::pair<int, int>> layers, output::SliceSink& sink,
+                             const CancelToken* cancel, Clock::time_point since) {
+    return arena_.execute([&] { return stream(layers, sink, cancel, since); });
+  }
+
+ private:
+  std::string label() const { return world_.file.empty() ? "fab world" : world_.file.string(); }
+
+  void place() {
+    objects_ = placeObjects(world_, frame_, options_.stages, options_.cancel);
     if (objects_.size() > 0xfffe) throw InputError(label(), "more than 65534 object parts");
     for (const auto& o : objects_) ledger_.add(o.bytes());
-    trackCacheBytes({});
     extent_ = printExtent(objects_);
     if (extent_.voxels.empty()) throw InputError(label(), "the print is empty: no object covers a voxel centre");
-
-    const int layerCount = static_cast<int>(extent_.layerCount());
-    int first = 0, last = layerCount - 1;
-    if (options_.layers) {
-      first = options_.layers->first;
-      last = options_.layers->second;
-      if (first < 0 || last >= layerCount || first > last)
-        throw InputError("--slices", "range " + std::to_string(first + 1) + ":" + std::to_string(last + 1) +
-                                         " is outside the print's slices 1:" + std::to_string(layerCount));
-    }
-
-    const std::string ditherName = options_.dither.empty() ? world_.render.dither : options_.dither;
-    ditherer_ = dither::makeDitherer(ditherName, world_);
 
     slab_.columns = extent_.voxels.colHi - extent_.voxels.colLo;
     slab_.rows = extent_.voxels.rowHi - extent_.voxels.rowLo;
     slab_.originColumn = extent_.voxels.colLo;
     slab_.originRow = extent_.voxels.rowLo;
-    slab_.frame = frame;
+    slab_.frame = frame_;
 
     capacity_ = 1;
     for (const auto& o : objects_) capacity_ = std::max(capacity_, o.stage->maxMaterials());
     if (capacity_ > kMaxMaterialsPerVoxel)
       throw InputError(label(), "a stage produces more than 16 materials per voxel");
+
+    // Support (thesis §6.1): the depth map is computed before streaming,
+    // since support below an overhang is printed long before the overhang.
+    const bool support = options_.support.value_or(world_.render.support) && world_.printer.supportMaterialId;
+    if (support) {
+      support_ = std::make_unique<support::SupportMap>(
+          frame_, support::ColumnWindow{slab_.originColumn, slab_.originColumn + slab_.columns, slab_.originRow,
+                                        slab_.originRow + slab_.rows});
+      addSupportGeometry();
+      supportSlot_ = static_cast<std::uint8_t>(world_.printer.slotOf(*world_.printer.supportMaterialId));
+      ledger_.add(support_->bytes());
+    }
+  }
+
+  output::RenderStats stream(std::optional<std::pair<int, int>> layers, output::SliceSink& sink,
+                             const CancelToken* cancel, Clock::time_point start) {
+    cancel_ = cancel;
+    const int layerCount = this->layerCount();
+    int first = 0, last = layerCount - 1;
+    if (layers) {
+      first = layers->first;
+      last = layers->second;
+      if (first < 0 || last >= layerCount || first > last)
+        throw InputError("--slices", "range " + std::to_string(first + 1) + ":" + std::to_string(last + 1) +
+                                         " is outside the print's slices 1:" + std::to_string(layerCount));
+    }
+    // Displaced surfaces stream their bands bottom up from where this
+    // range starts.
+    for (auto& o : objects_)
+      if (o.displaced) o.displaced = std::make_unique<DisplacedSurface>(*o.stage->surfacePhase(), frame_, cancel);
+    trackCacheBytes({});
+
+    const std::string ditherName = options_.dither.empty() ? world_.render.dither : options_.dither;
+    ditherer_ = dither::makeDitherer(ditherName, world_);
+    quality_ = dither::DitherQuality();
 
     const std::size_t layerVoxels = std::size_t(slab_.columns) * slab_.rows;
     const int threads = tbb::this_task_arena::max_concurrency();
@@ -108,18 +148,6 @@ class Renderer {
     plan_ = planSlabs(options_.memoryBudgetBytes, scratch, bytesPerLayer, last - first + 1, threads);
     layerMultiple_ = ditherer_->layerMultiple();
 
-    // Support (thesis §6.1): the depth map is computed before streaming,
-    // since support below an overhang is printed long before the overhang.
-    const bool support = options_.support.value_or(world_.render.support) && world_.printer.supportMaterialId;
-    if (support) {
-      support_ = std::make_unique<support::SupportMap>(
-          frame, support::ColumnWindow{slab_.originColumn, slab_.originColumn + slab_.columns, slab_.originRow,
-                                       slab_.originRow + slab_.rows});
-      addSupportGeometry();
-      supportSlot_ = static_cast<std::uint8_t>(world_.printer.slotOf(*world_.printer.supportMaterialId));
-      ledger_.add(support_->bytes());
-    }
-
     output::PrintInfo info;
     info.jobName = options_.jobName;
     info.printer = world_.printer;
@@ -131,14 +159,21 @@ class Renderer {
     info.originVoxel[0] = slab_.originColumn;
     info.originVoxel[1] = slab_.originRow;
     if (support_) info.supportTops = support_->tops();
-    sink_.begin(info);
-    const int resumeAt = sink_.resumeFromLayer();
+    sink.begin(info);
+    const int resumeAt = sink.resumeFromLayer();
     if (resumeAt > first) first = std::min(resumeAt, last + 1);
 
     const int maxSlab = std::max({plan_.firstSlabLayers, plan_.slabLayers, layerMultiple_});
     mixtures_ = MixtureGrid(layerVoxels * maxSlab, capacity_);
     slots_.assign(layerVoxels * maxSlab, 0);
-    ledger_.add(plan_.bytesPerLayer * maxSlab + scratch);
+    // The range's buffers go when it ends, however it ends; the session
+    // keeps only what it placed.
+    struct Held {
+      MemoryLedger& ledger;
+      std::size_t bytes;
+      ~Held() { ledger.release(bytes); }
+    } held{ledger_, plan_.bytesPerLayer * maxSlab + scratch};
+    ledger_.add(held.bytes);
 
     output::RenderStats stats;
     stats.threads = threads;
@@ -152,7 +187,7 @@ class Renderer {
     const int total = last - first + 1;
     int done = 0;
     for (int layer = first; layer <= last;) {
-      if (options_.cancel) options_.cancel->throwIfCancelled();
+      if (cancel_) cancel_->throwIfCancelled();
       const int height = slabHeight(layer, done == 0 ? plan_.firstSlabLayers : plan_.slabLayers, last);
       slab_.firstLayer = layer;
       slab_.layers = height;
@@ -170,13 +205,13 @@ class Renderer {
         if (!a.object->displaced) a.sweep(layer, slabLast);
 
       processSlab(working);
-      if (options_.cancel) options_.cancel->throwIfCancelled();
+      if (cancel_) cancel_->throwIfCancelled();
       if (done == 0) stats.firstSliceSeconds = seconds(start);
 
       std::vector<output::Slice> slices(height);
       for (int z = 0; z < height; ++z)
         slices[z] = {layer + z, std::span<const std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels)};
-      sink_.consume(slices);
+      sink.consume(slices);
 
       done += height;
       layer += height;
@@ -193,12 +228,11 @@ class Renderer {
       if (o.displaced) stats.clampedDisplacements += o.displaced->clampedPoints();
     stats.peakEngineBytes = ledger_.peak();
     stats.peakResidentBytes = peakResidentBytes();
-    sink_.finish(stats);
+    sink.finish(stats);
+    mixtures_ = MixtureGrid();
+    slots_ = {};
     return stats;
   }
-
- private:
-  std::string label() const { return world_.file.empty() ? "fab world" : world_.file.string(); }
 
   // The planned height, cut to end at a multiple of the ditherer's layer
   // multiple (3D tiles), or grown to the first such layer when the plan is
@@ -278,7 +312,7 @@ class Renderer {
       trackCacheBytes(working);
       tbb::parallel_for(z0, z1, [&](int z) {
         // A cancel skips the rest of the slab; run() throws before output.
-        if (options_.cancel && options_.cancel->cancelled()) return;
+        if (cancel_ && cancel_->cancelled()) return;
         LayerScratch& s = scratch_.local();
         mixtures_.clear(z * layerVoxels, (z + 1) * layerVoxels);
         voxelizeLayer(working, z, s, spans[z]);
@@ -290,9 +324,9 @@ class Renderer {
     for (std::size_t k = 0; k < working.size(); ++k) {
       std::vector<VoxelSpan> batch;
       for (int z = 0; z < slab_.layers; ++z) batch.insert(batch.end(), spans[z][k].begin(), spans[z][k].end());
-      if (!batch.empty()) working[k].object->stage->evaluate({slab_, batch, options_.cancel}, mixtures_);
+      if (!batch.empty()) working[k].object->stage->evaluate({slab_, batch, cancel_}, mixtures_);
     }
-    if (options_.cancel) options_.cancel->throwIfCancelled();
+    if (cancel_) cancel_->throwIfCancelled();
     trackCacheBytes(working);
     const dither::SlabShape shape{slab_.columns, slab_.rows, slab_.layers, slab_.firstLayer};
     const std::span<std::uint8_t> slots(slots_.data(), layerVoxels * slab_.layers);
@@ -341,26 +375,29 @@ class Renderer {
   }
 
   const world::FabWorld& world_;
-  const RenderOptions& options_;
-  output::SliceSink& sink_;
+  const RenderOptions options_;
   MemoryLedger& ledger_;
+  Clock::time_point start_;
+  voxel::VoxelFrame frame_;
+  tbb::task_arena arena_;
+  // Placed once.
   std::vector<PlacedObject> objects_;
   PrintExtent extent_;
+  int capacity_ = 1;
+  std::unique_ptr<support::SupportMap> support_;
+  std::uint8_t supportSlot_ = 0;
+  // Per render().
+  const CancelToken* cancel_ = nullptr;
   SlabInfo slab_;
   SlabPlan plan_;
-  int capacity_ = 1;
   int layerMultiple_ = 1;
   std::unique_ptr<dither::Ditherer> ditherer_;
   dither::DitherQuality quality_;
-  std::unique_ptr<support::SupportMap> support_;
-  std::uint8_t supportSlot_ = 0;
   std::size_t cacheBytes_ = 0;
   MixtureGrid mixtures_;
   std::vector<std::uint8_t> slots_;
   tbb::enumerable_thread_specific<LayerScratch> scratch_;
 };
-
-}  // namespace
 
 PrintExtent printExtent(const std::vector<PlacedObject>& objects) {
   PrintExtent e;
@@ -409,13 +446,24 @@ SlabPlan planSlabs(std::size_t totalBudgetBytes, std::size_t fixedBytes, std::si
   return plan;
 }
 
+PrintSession::PrintSession(const world::FabWorld& world, const RenderOptions& options, MemoryLedger* ledger)
+    : ownLedger_(ledger ? nullptr : std::make_unique<MemoryLedger>()),
+      impl_(std::make_unique<Impl>(world, options, ledger ? *ledger : *ownLedger_)) {}
+
+PrintSession::~PrintSession() = default;
+
+int PrintSession::layerCount() const { return impl_->layerCount(); }
+
+output::RenderStats PrintSession::render(std::optional<std::pair<int, int>> layers, output::SliceSink& sink,
+                                         const CancelToken* cancel) {
+  return impl_->render(layers, sink, cancel, Clock::now());
+}
+
 output::RenderStats render(const world::FabWorld& world, const RenderOptions& options, output::SliceSink& sink,
                            MemoryLedger* ledger) {
-  MemoryLedger local;
-  MemoryLedger& l = ledger ? *ledger : local;
-  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  tbb::task_arena arena(std::max(threads, 1));
-  return arena.execute([&] { return Renderer(world, options, sink, l).run(); });
+  PrintSession session(world, options, ledger);
+  // A whole render's times count its placement.
+  return session.impl_->render(options.layers, sink, options.cancel, session.impl_->opened());
 }
 
 }  // namespace openfab::engine

@@ -15,6 +15,7 @@
 // print's height.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -61,6 +62,36 @@ PrintExtent printExtent(const std::vector<PlacedObject>& objects);
 // budget too small for one layer) and CancelledError when cancelled.
 output::RenderStats render(const world::FabWorld& world, const RenderOptions& options, output::SliceSink& sink,
                            MemoryLedger* ledger = nullptr);
+
+// A print placed once and rendered a range of layers at a time, as the
+// Studio's slice preview does: placement (stages, displaced boxes), the
+// print's extent and the support map are made when the session opens, and
+// the stages keep their caches (nearest-surface cells, displaced patches)
+// from one range to the next. Each range streams from its first layer with
+// a fresh ditherer and buffers, so its bytes are those of the same range
+// rendered alone, whatever was rendered before. `options.layers`,
+// `cancel` and `progress`' totals are per range; the rest are the session's.
+// One render() at a time.
+class PrintSession {
+ public:
+  // Throws as render() does for bad input; `options.cancel` cancels the
+  // placement.
+  PrintSession(const world::FabWorld& world, const RenderOptions& options, MemoryLedger* ledger = nullptr);
+  ~PrintSession();
+  PrintSession(const PrintSession&) = delete;
+  PrintSession& operator=(const PrintSession&) = delete;
+
+  int layerCount() const;
+  // Renders layers [first, second] (all when unset) into `sink`.
+  output::RenderStats render(std::optional<std::pair<int, int>> layers, output::SliceSink& sink,
+                             const CancelToken* cancel = nullptr);
+
+ private:
+  class Impl;
+  friend output::RenderStats render(const world::FabWorld&, const RenderOptions&, output::SliceSink&, MemoryLedger*);
+  std::unique_ptr<MemoryLedger> ownLedger_;  // when the caller gives none
+  std::unique_ptr<Impl> impl_;
+};
 
 // Plan of slab heights: the first slab is one layer so the first slice
 // comes out quickly; the rest hold a fixed working size (256 MB, or one

@@ -25,8 +25,10 @@ struct Exactness {
 class NearestIndex {
  public:
   virtual ~NearestIndex() = default;
-  // Makes every voxel in `voxels` (build-volume indices, bottom-up over
-  // the render) queryable. Not thread-safe.
+  // Makes every voxel in `voxels` (build-volume indices) queryable. Calls
+  // come bottom up over a render; one that goes lower (a new range of the
+  // slice preview) costs rebuilding what the lower voxels need, nothing
+  // else. Not thread-safe.
   virtual void prepare(std::span<const glm::ivec3> voxels) = 0;
   // The nearest surface points to the centres of the run of voxels from
   // `first` along +x, one per element of `out` (prepared before). Each is

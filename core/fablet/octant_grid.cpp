@@ -31,11 +31,12 @@ glm::vec3 OctantGrid::cellCentre(const glm::ivec3& c) const {
 std::vector<glm::ivec3> OctantGrid::admit(std::span<const glm::ivec3> voxels) {
   std::vector<glm::ivec3> made;
   if (voxels.empty()) return made;
-  int lowest = voxels.front().z >> kCellBits;
+  int lowest = voxels.front().z >> kCellBits, highest = lowest;
   const glm::vec3 half = 0.5f * glm::vec3(frame_.voxelSizeMm);
   for (const glm::ivec3& v : voxels) {
     const glm::ivec3 c = v >> kCellBits;
     lowest = std::min(lowest, c.z);
+    highest = std::max(highest, c.z);
     if (cells_.contains(key(c))) continue;
     Cell& cell = cells_[key(c)];
     for (int o = 0; o < 8; ++o) {
@@ -44,7 +45,12 @@ std::vector<glm::ivec3> OctantGrid::admit(std::span<const glm::ivec3> voxels) {
     }
     made.push_back(c);
   }
-  std::erase_if(cells_, [&](const auto& entry) { return int(entry.first >> 42) - (1 << 20) < lowest; });
+  // A stream never comes back below its voxels; cells above them exist
+  // only when a caller (the slice preview) moves down, and would stay.
+  std::erase_if(cells_, [&](const auto& entry) {
+    const int z = int(entry.first >> 42) - (1 << 20);
+    return z < lowest || z > highest;
+  });
   std::sort(made.begin(), made.end(), [](const glm::ivec3& a, const glm::ivec3& b) {
     return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
   });

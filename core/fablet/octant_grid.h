@@ -8,7 +8,8 @@
 // Cells are made when the volume stage first needs them and dropped once
 // the stream has passed their layers (slabs come bottom up), so the grid
 // holds about two layers of cells over the object's footprint, whatever
-// the print's height.
+// the print's height. A caller that moves down (the slice preview) drops
+// the cells above too.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -52,7 +53,7 @@ class OctantGrid {
   explicit OctantGrid(const voxel::VoxelFrame& frame);
 
   // Adds the missing cells of `voxels` (build-volume indices) and drops
-  // the cells below the lowest of them. Returns the new cells in rows
+  // the cells below the lowest of them and above the highest. Returns the new cells in rows
   // along x (sorted by z, y, x), their octant centres set.
   std::vector<glm::ivec3> admit(std::span<const glm::ivec3> voxels);
 

@@ -262,16 +262,45 @@ TEST(DisplacedNearest, DistanceLayersFollowTheDisplacedSurface) {
   EXPECT_NEAR(core, analyticCore, 0.01 * analyticCore);
 }
 
-TEST(DisplacedNearest, RendersTheSameBytesOnOneThreadAndOnMany) {
+world::FabWorld spikyBunny() {
   world::FabWorld w = testing::emptyWorld(100, 0.254, {50, 50, 50});
   w.addObject(fabletObject(w, "bunny-closed-6k.obj", {0, 30, 0}, {25, 25, 18}, kSamples + "/fablets/Spikes.ofl",
                            {{"light", "a"}, {"dark", "b"}, {"core", "a"}, {"height", 0.8}, {"period", 2.0},
                             {"stripe", 3.0}, {"depth", 0.8}}));
+  return w;
+}
+
+TEST(DisplacedNearest, RendersTheSameBytesOnOneThreadAndOnMany) {
+  const world::FabWorld w = spikyBunny();
   const auto one = test::render(w, 1, "floyd-steinberg");
   const auto many = test::render(w, 4, "floyd-steinberg");
   ASSERT_EQ(one->layers().size(), many->layers().size());
   EXPECT_GT(one->count(w.printer.slotOf(2)), 1000);
   for (const auto& [layer, slots] : one->layers()) ASSERT_EQ(slots, many->layers().at(layer)) << "layer " << layer;
+}
+
+TEST(DisplacedNearest, APrintSessionRendersEachRangeAsTheSameRangeAlone) {
+  // The slice preview's order: a layer, one far below it, the one above
+  // that, then a range up through the first. The stages keep their caches
+  // between ranges (cells rebuilt below, patches reused), and each range's
+  // bytes must be those of a render of that range alone.
+  const world::FabWorld w = spikyBunny();
+  engine::RenderOptions options;
+  options.dither = "floyd-steinberg";
+  options.stages = runtime()->stageFactory();
+  engine::PrintSession session(w, options);
+  const int n = session.layerCount();
+  ASSERT_GT(n, 60);
+  const std::pair<int, int> ranges[] = {{n / 2, n / 2}, {n / 5, n / 5}, {n / 5 + 1, n / 5 + 1}, {n / 5 + 2, n / 2 + 3}};
+  for (const auto& range : ranges) {
+    testing::MemorySink inSession, alone;
+    session.render(range, inSession);
+    engine::RenderOptions one = options;
+    one.layers = range;
+    engine::render(w, one, alone);
+    ASSERT_EQ(inSession.layers().size(), std::size_t(range.second - range.first + 1));
+    EXPECT_EQ(inSession.layers(), alone.layers()) << "layers " << range.first << ".." << range.second;
+  }
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // engine hands only dithered slots to its sink, so the recorder wraps every
 // volume stage: after a stage writes its voxels' mixtures, the recorder
 // copies those of the previewed layer. The engine calls stages one at a
-// time from its own thread, so no locking is needed.
+// time from its own thread, so no locking is needed. The stages live as
+// long as the preview session; each slice names its layer with record().
 #include <memory>
 
 #include "core/engine/placed_object.h"
@@ -12,11 +13,15 @@ namespace openfab::ui {
 
 class MixtureRecorder {
  public:
-  explicit MixtureRecorder(int layer) : layer_(layer) {}
-
   // Wraps `inner` so every stage it makes reports to this recorder, which
   // must outlive the render.
   engine::StageFactory wrap(engine::StageFactory inner);
+
+  // Records `layer` from now on, dropping what was recorded before.
+  void record(int layer) {
+    layer_ = layer;
+    layerMixtures_ = {};
+  }
 
   // Copies the mixtures of `batch`'s voxels on the recorded layer. The
   // preview renders a single layer, so the slab's window is the slice's.
@@ -26,7 +31,7 @@ class MixtureRecorder {
   engine::MixtureGrid take() { return std::move(layerMixtures_); }
 
  private:
-  int layer_;
+  int layer_ = -1;
   int capacity_ = 1;
   engine::MixtureGrid layerMixtures_;
   std::int32_t columns_ = 0;

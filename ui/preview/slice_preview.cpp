@@ -6,7 +6,6 @@
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "core/common/error.h"
-#include "ui/preview/render_slice.h"
 
 namespace openfab::ui {
 
@@ -26,6 +25,7 @@ SlicePreview::~SlicePreview() {
 void SlicePreview::setWorld(std::shared_ptr<const world::FabWorld> world, engine::StageFactory stages) {
   world_ = std::move(world);
   stages_ = std::move(stages);
+  session_ = std::make_shared<Session>();
   ++generation_;
   cache_.clear();
   layerCount_ = 0;
@@ -70,7 +70,7 @@ void SlicePreview::schedule() {
     return;  // the watcher's finished() schedules again
   }
   if (wanted.empty() || failedGeneration_ == generation_) return;
-  Job job{generation_, world_, stages_, wanted, std::make_shared<CancelToken>(),
+  Job job{generation_, session_, world_, stages_, wanted, std::make_shared<CancelToken>(),
           countedGeneration_ == generation_ ? layerCount_ : 0};
   running_ = job;
   watcher_.setFuture(QtConcurrent::run([job, this] { runJob(job, this); }));
@@ -89,16 +89,19 @@ void SlicePreview::runJob(const Job& job, SlicePreview* self) {
         if (self->visible_ >= count) self->showLayer(count - 1);
       }, Qt::QueuedConnection);
     };
-    // Until a slice of this generation says otherwise, the mesh extent
-    // (cheap); a displaced surface can reach further, and each rendered
-    // slice carries the print's real count.
+    // Until the print is placed, the mesh extent (cheap); a displaced
+    // surface can reach further, and placement gives the real count.
     int count = job.knownCount;
-    if (count == 0) publish(count = printLayerCount(*job.world), false);
+    if (!job.session->print) {
+      if (count == 0) publish(count = printLayerCount(*job.world), false);
+      job.session->world = job.world;
+      job.session->print = std::make_unique<PreviewSession>(*job.world, job.stages, *job.cancel);
+    }
+    publish(count = job.session->print->layerCount(), true);
     for (int layer : job.layers) {
       job.cancel->throwIfCancelled();
       if (layer >= count) continue;
-      auto rendered = std::make_shared<SliceResult>(renderSlice(*job.world, layer, job.stages, *job.cancel));
-      publish(count = rendered->layerCount, true);
+      auto rendered = std::make_shared<SliceResult>(job.session->print->renderSlice(layer, *job.cancel));
       rendered->generation = generation;
       std::shared_ptr<const SliceResult> slice = std::move(rendered);
       QMetaObject::invokeMethod(self, [self, generation, slice] { self->deliver(generation, slice); },

@@ -5,7 +5,9 @@
 // flight (CancelToken) unless it is the layer now wanted. An edit of the
 // world starts a new generation: cached slices are dropped and only the
 // visible layer and its neighbours are rendered again, never the whole
-// print. Results are delivered on the UI thread.
+// print. A generation places its print once (PreviewSession), on the
+// worker, and every slice of it renders just its layer. Results are
+// delivered on the UI thread.
 #include <map>
 #include <memory>
 #include <optional>
@@ -17,6 +19,7 @@
 #include "core/common/cancel.h"
 #include "core/engine/placed_object.h"
 #include "core/world/fab_world.h"
+#include "ui/preview/preview_session.h"
 #include "ui/preview/slice_result.h"
 
 namespace openfab::ui {
@@ -53,8 +56,15 @@ class SlicePreview : public QObject {
   void renderFailed(const QString& message);
 
  private:
+  // The generation's placed print, made by its first job. Jobs run one at
+  // a time, each after the last one finished, so they share it unlocked.
+  struct Session {
+    std::shared_ptr<const world::FabWorld> world;  // what print reads
+    std::unique_ptr<PreviewSession> print;
+  };
   struct Job {
     std::uint64_t generation = 0;
+    std::shared_ptr<Session> session;
     std::shared_ptr<const world::FabWorld> world;
     engine::StageFactory stages;
     std::vector<int> layers;  // visible first, then neighbours
@@ -70,6 +80,7 @@ class SlicePreview : public QObject {
 
   std::shared_ptr<const world::FabWorld> world_;
   engine::StageFactory stages_;
+  std::shared_ptr<Session> session_;
   std::uint64_t generation_ = 0;
   // A generation whose render failed is not retried until the next edit.
   std::uint64_t failedGeneration_ = 0;
