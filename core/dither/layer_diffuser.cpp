@@ -116,7 +116,7 @@ engine::MaterialSlot LayerDiffuser::visit(int x, int y) {
     debt_[c] = 0;
     list[k++] = c;
   }
-  const float* quantities = mix_.quantities(v).data();
+  const engine::Shares quantities = mix_.quantities(v);
   int best = channels_.channelOf(materials[0]);
   e[best] += quantities[0];
   float bestValue = e[best];

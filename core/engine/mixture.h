@@ -7,7 +7,13 @@
 // printer's material list; slot 0 is void. Storage is dense with a fixed
 // capacity K per voxel, where K is the largest number of materials any
 // object in the slab can produce (1 for constant materials), so memory is
-// exactly nx*ny*nz*K*5 bytes and known before the slab is allocated.
+// exactly nx*ny*nz*(1 + 3K) bytes and known before the slab is allocated.
+//
+// Shares are kept as 16-bit counts of 1/32768 of the voxel that sum to
+// exactly 32768, not as floats: the slab is the engine's largest buffer (a
+// 12-inch layer holds 13 M voxels), and a step of 2^-15 is far below what
+// any dither resolves. A power of two keeps halves, quarters and the other
+// dyadic shares exact, as floats had them, so a 50/50 mixture stays one.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -21,6 +27,19 @@ inline constexpr int kMaxMaterialsPerVoxel = 16;
 inline constexpr int kMaxMaterialsPerWorld = 64;
 using MaterialSlot = std::uint8_t;  // 0 = void, 1..64 = printer material
 
+// A voxel's shares, read as floats in [0, 1].
+class Shares {
+ public:
+  Shares(const std::uint16_t* units, std::size_t n) : units_(units), n_(n) {}
+  std::size_t size() const { return n_; }
+  float operator[](std::size_t i) const { return float(units_[i]) * (1.0f / float(kUnits)); }
+  static constexpr std::uint32_t kUnits = 32768;  // the whole voxel
+
+ private:
+  const std::uint16_t* units_;
+  std::size_t n_;
+};
+
 class MixtureGrid {
  public:
   MixtureGrid() = default;
@@ -28,7 +47,9 @@ class MixtureGrid {
 
   std::size_t voxelCount() const { return count_.size(); }
   int capacity() const { return capacity_; }
-  static std::size_t bytesPerVoxel(int capacity) { return 1 + std::size_t(capacity) * 5; }
+  static std::size_t bytesPerVoxel(int capacity) {
+    return 1 + std::size_t(capacity) * (sizeof(MaterialSlot) + sizeof(std::uint16_t));
+  }
 
   // Changes the number of voxels; shrinking keeps the allocation, so a
   // grid made for the tallest slab serves shorter ones without reallocating.
@@ -40,12 +61,12 @@ class MixtureGrid {
   std::span<const MaterialSlot> materials(std::size_t v) const {
     return {slots_.data() + v * capacity_, count_[v]};
   }
-  std::span<const float> quantities(std::size_t v) const {
-    return {quantities_.data() + v * capacity_, count_[v]};
-  }
+  Shares quantities(std::size_t v) const { return {units_.data() + v * capacity_, count_[v]}; }
   // Replaces voxel v's mixture. Entries with quantity <= 0 are dropped, and
-  // the rest are normalised to sum to 1 (the voxel is completely filled);
-  // an empty result leaves the voxel void.
+  // the rest are normalised to sum to 1 (the voxel is completely filled):
+  // each share but the largest is rounded to the nearest 32768th, and the
+  // largest takes the rest, so the shares sum to exactly 1. An empty result
+  // leaves the voxel void.
   void set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities);
   // Voxel v of `from` as it is (already filtered and normalised), into
   // voxel `to`; `from` may have a larger capacity if the voxel fits.
@@ -61,7 +82,7 @@ class MixtureGrid {
   // uninitialized: a grid for a whole slice costs no fill, and only the
   // pages of voxels that are set are ever touched.
   std::vector<MaterialSlot, UninitializedAllocator<MaterialSlot>> slots_;
-  std::vector<float, UninitializedAllocator<float>> quantities_;
+  std::vector<std::uint16_t, UninitializedAllocator<std::uint16_t>> units_;  // 1/Shares::kUnits each
 };
 
 }  // namespace openfab::engine

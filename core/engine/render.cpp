@@ -440,6 +440,10 @@ SlabPlan planSlabs(std::size_t totalBudgetBytes, std::size_t fixedBytes, std::si
   const std::size_t perThread = std::size_t(std::max(threads, 1)) * bytesPerLayer;
   const std::size_t target = std::min(budgetBytes, std::max(kWorkingSetBytes, perThread));
   plan.slabLayers = static_cast<int>(std::clamp<std::size_t>(target / bytesPerLayer, 1, std::max(layerCount, 1)));
+  // Whole layers per thread: with 3 layers on 2 threads, one thread
+  // voxelizes and dithers two while the other waits (20 % slower on the
+  // 12-inch Spikes).
+  if (plan.slabLayers > threads) plan.slabLayers -= plan.slabLayers % std::max(threads, 1);
   // The first slice alone: a second layer would double its volume phase
   // and gain nothing, since dithering a layer is serial.
   plan.firstSlabLayers = 1;

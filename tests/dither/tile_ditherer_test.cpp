@@ -47,14 +47,21 @@ testing::TestPrint gradedBar() {
   return p;
 }
 
-// The same print as an element grid of moduli, for tiles::ditherTiles.
+// The same print as an element grid of moduli, for tiles::ditherTiles: the
+// hard share as the mixture grid holds it (in 2^-15 steps).
 tiles::ModulusGrid moduli(const testing::TestPrint& p, const TileDitherSpec& s) {
   tiles::ModulusGrid g{p.nx, p.ny, p.nz, {}};
+  engine::MixtureGrid one(1, 2);
   for (int z = 0; z < p.nz; ++z)
     for (int y = 0; y < p.ny; ++y)
       for (int x = 0; x < p.nx; ++x) {
         const testing::Mixture m = p.mixture(x, y, z);
-        g.target.push_back(m.slots.empty() ? 0 : s.softModulus + m.quantities[1] * (s.hardModulus - s.softModulus));
+        if (m.slots.empty()) {
+          g.target.push_back(0);
+          continue;
+        }
+        one.set(0, m.slots, m.quantities);
+        g.target.push_back(s.softModulus + one.quantities(0)[1] * (s.hardModulus - s.softModulus));
       }
   return g;
 }

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <span>
+
 #include "core/engine/mixture.h"
 
 namespace openfab::engine {
@@ -19,6 +21,28 @@ TEST(MixtureGrid, SetDropsEmptyEntriesAndNormalises) {
   const float none[] = {0.0f, 0.0f, 0.0f, 0.0f};
   g.set(2, slots, none);
   EXPECT_EQ(g.size(2), 0);
+}
+
+TEST(MixtureGrid, SharesAreRoundedToHalfAStepAndSumToExactlyOne) {
+  // Thirds and an uneven split: each share within half of 2^-15 of its
+  // normalised value (the largest, which takes the rest, within a step),
+  // and the shares of a voxel add up to exactly 1.
+  MixtureGrid g(2, 4);
+  const MaterialSlot slots[] = {1, 2, 3, 4};
+  const float thirds[] = {1.0f, 1.0f, 1.0f};
+  const float uneven[] = {0.013f, 0.31f, 0.2f, 0.477f};
+  g.set(0, std::span(slots, 3), thirds);
+  g.set(1, slots, uneven);
+  const float total = 0.013f + 0.31f + 0.2f + 0.477f;
+  for (std::size_t v = 0; v < 2; ++v) {
+    float sum = 0;
+    for (int e = 0; e < g.size(v); ++e) {
+      const float expected = v == 0 ? 1.0f / 3 : uneven[e] / total;
+      EXPECT_NEAR(g.quantities(v)[e], expected, 1.0 / 32768) << v << " " << e;
+      sum += g.quantities(v)[e];
+    }
+    EXPECT_EQ(sum, 1.0f) << v;
+  }
 }
 
 TEST(MixtureGrid, CopyKeepsAVoxelAsItIs) {

@@ -76,7 +76,9 @@ TEST(FabletStage, MarbleMixturesMatchTheCppReference) {
       ++checked;
     }
   EXPECT_GT(checked, 500);
-  EXPECT_LT(worst, 1e-5f);
+  // The kernel against the C++ reference to 1e-5, and shares kept in
+  // steps of 2^-15 (engine/mixture.h): at most half a step more.
+  EXPECT_LT(worst, 1e-5f + 0.5f / 32768);
   // Voxels outside the spans are untouched (void).
   EXPECT_EQ(mixtures.size(slab.index(0, 1, 5)), 0);
 }

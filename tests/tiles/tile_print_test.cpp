@@ -41,14 +41,34 @@ struct Bar {
   }
   // The designed moduli at the element centres.
   std::vector<double> continuous() const {
+    return atCentres([](const material::PropertyField& field, const glm::dvec3& p) { return field.value(p); });
+  }
+  // The same design as the slab holds it: the field's hard share in the
+  // mixture grid's 2^-15 steps, as a modulus again (what the tile
+  // ditherer reads, tile_ditherer.cpp).
+  std::vector<double> stored() const {
+    return atCentres([](const material::PropertyField& field, const glm::dvec3& p) {
+      const float f = float(field.hardShare(p));
+      const engine::MaterialSlot slots[2] = {1, 2};
+      const float q[2] = {1 - f, f};
+      engine::MixtureGrid grid(1, 2);
+      grid.set(0, slots, q);
+      double hard = 0;
+      for (std::size_t i = 0; i < grid.materials(0).size(); ++i)
+        if (grid.materials(0)[i] == 2) hard = grid.quantities(0)[i];
+      return kSoft + std::min(hard, 1.0) * (kHard - kSoft);
+    });
+  }
+  template <class F>
+  std::vector<double> atCentres(F modulusAt) const {
     const material::PropertyField field = material::fromJson(world.objects[0].graded->field, "bar");
     const auto& info = sink.info();
     std::vector<double> modulus;
     for (int z = 0; z < info.layerCount; ++z)
       for (int y = 0; y < info.height; ++y)
         for (int x = 0; x < info.width; ++x)
-          modulus.push_back(field.value({(info.originVoxel[0] + x + 0.5) * 0.5, (info.originVoxel[1] + y + 0.5) * 0.5,
-                                         (z + 0.5) * 0.5}));
+          modulus.push_back(modulusAt(field, {(info.originVoxel[0] + x + 0.5) * 0.5,
+                                              (info.originVoxel[1] + y + 0.5) * 0.5, (z + 0.5) * 0.5}));
     return modulus;
   }
 };
@@ -72,7 +92,7 @@ TEST(TilePrint, TheTensileBarSampleIsDitheredByItsTileLibrary) {
   ASSERT_EQ(bar.sink.info().layerCount, 4);
   // The engine's slab-by-slab result is the element grid's.
   const TileLibrary library = TileLibrary::load(kSamples + "/tiles/paper-3x3.json");
-  const ModulusGrid design{12, 100, 4, bar.continuous()};
+  const ModulusGrid design{12, 100, 4, bar.stored()};
   const std::vector<std::uint8_t> expected = ditherTiles(design, library.top(), TileDiffusion::Tensile);
   for (std::size_t e = 0; e < tiles.size(); ++e) ASSERT_EQ(tiles[e], expected[e] == 2 ? kHard : kSoft) << e;
 }
@@ -117,7 +137,7 @@ TEST(TilePrint, ThreeDimensionalTilesAreTheSameAtAnySlabSplit) {
       for (auto s : slots) modulus.push_back(s == 2 ? kHard : kSoft);
     if (first.empty()) {
       first = modulus;
-      const ModulusGrid design{12, 100, 20, bar.continuous()};
+      const ModulusGrid design{12, 100, 20, bar.stored()};
       const std::vector<std::uint8_t> expected = ditherTiles(design, library.top(), TileDiffusion::Tensile);
       for (std::size_t e = 0; e < modulus.size(); ++e) ASSERT_EQ(modulus[e], expected[e] == 2 ? kHard : kSoft) << e;
     }

@@ -21,6 +21,8 @@
 #include <QTest>
 #include <QTextBlock>
 
+#include <cstdlib>
+
 #include "tests/ui/gui_test_support.h"
 #include "ui/editor/code_editor.h"
 #include "ui/editor/fablet_editor.h"
@@ -228,8 +230,14 @@ class MainWindowTest : public QObject {
     const auto afterLight = nextSlice(window, afterScale);
     QVERIFY(afterLight != afterScale);
     QCOMPARE(countSlot(*afterLight, light), 0);
-    // The light voxels turn red; the dither's choices stay (same mixtures).
-    QCOMPARE(countSlot(*afterLight, red), countSlot(*afterScale, red) + countSlot(*afterScale, light));
+    // The light voxels turn red; the dither's choices stay (same mixtures),
+    // but for exact ties between two errors, which go to the lower slot,
+    // and red's slot is above dark's where light's was below: a handful
+    // of voxels in thousands.
+    const int expectedRed = countSlot(*afterScale, red) + countSlot(*afterScale, light);
+    QVERIFY(expectedRed > 1000);
+    QVERIFY2(std::abs(countSlot(*afterLight, red) - expectedRed) <= expectedRed / 500,
+             qPrintable(QString("%1 red, expected %2").arg(countSlot(*afterLight, red)).arg(expectedRed)));
   }
 
   // The dither chooser under the slice: the world's render.dither, which
