@@ -69,6 +69,7 @@ class PrintSession::Impl {
       : world_(world), options_(options), ledger_(ledger), start_(Clock::now()), frame_(frameOf(world.printer)),
         arena_(std::max(options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency()), 1)) {
     arena_.execute([&] { place(); });
+    options_.cancel = nullptr;  // each render() brings its own
   }
 
   int layerCount() const { return static_cast<int>(extent_.layerCount()); }
@@ -131,6 +132,7 @@ class PrintSession::Impl {
     for (auto& o : objects_)
       if (o.displaced) o.displaced = std::make_unique<DisplacedSurface>(*o.stage->surfacePhase(), frame_, cancel);
     trackCacheBytes({});
+    for (LayerScratch& s : scratch_) s.openRows = 0;
 
     const std::string ditherName = options_.dither.empty() ? world_.render.dither : options_.dither;
     ditherer_ = dither::makeDitherer(ditherName, world_);
@@ -375,7 +377,7 @@ class PrintSession::Impl {
   }
 
   const world::FabWorld& world_;
-  const RenderOptions options_;
+  RenderOptions options_;
   MemoryLedger& ledger_;
   Clock::time_point start_;
   voxel::VoxelFrame frame_;

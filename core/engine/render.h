@@ -75,7 +75,7 @@ output::RenderStats render(const world::FabWorld& world, const RenderOptions& op
 class PrintSession {
  public:
   // Throws as render() does for bad input; `options.cancel` cancels the
-  // placement.
+  // placement. `world` must outlive the session.
   PrintSession(const world::FabWorld& world, const RenderOptions& options, MemoryLedger* ledger = nullptr);
   ~PrintSession();
   PrintSession(const PrintSession&) = delete;
