@@ -58,7 +58,7 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
   // of the slab's layers: a deep voxel reaches surface far from its layer,
   // so each layer alone would need most of the surface's patches, and the
   // patch cache would displace them again for every layer (the 60 mm
-  // MagicPostcard: 129 s in layer order, 23 s in row order). Within a band
+  // MagicPostcard: 129 s in layer order, 21.5 s in row order). Within a band
   // queries stay near their layer, and layer order measured 6 % faster
   // (Spikes at 6 inches).
   std::vector<std::size_t> order(batch.spans.size());
