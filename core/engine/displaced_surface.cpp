@@ -64,9 +64,7 @@ void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patche
       worked.push_back(k);
       continue;
     }
-    std::array<glm::dvec3, 3> flat;
-    for (int c = 0; c < 3; ++c) flat[c] = tessellate::cornerPosition(frames, patches[k].triangle, patches[k].corners[c]);
-    out[k].push_back(flat);
+    out[k].push_back(tessellate::patchCorners(frames, patches[k]));
   }
   if (work.empty()) return;
   tessellate::DisplacedPatches displaced;
@@ -88,9 +86,7 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
     patches.clear();
     tessellate::splitTriangle(frames, t, patchEdge_, patches);
     for (const tessellate::Patch& p : patches) {
-      geometry::Box3 b;
-      for (const auto& c : p.corners) b.extend(tessellate::cornerPosition(frames, t, c));
-      const auto [lo, hi] = reachableLayers(t, b);
+      const auto [lo, hi] = reachableLayers(t, tessellate::patchBox(frames, p));
       if (hi < first) continue;  // the stream is already past it
       active_.push_back({p, lo, hi, false, {}});
     }
@@ -170,11 +166,7 @@ std::vector<DisplacedSurface::BasePatch> DisplacedSurface::patchesThatMayMatter(
     if (!mayMatter(reachOf(t, base))) continue;
     patches.clear();
     tessellate::splitTriangle(frames, t, patchEdge_, patches);
-    for (const auto& p : patches) {
-      BasePatch c{p, {}};
-      for (const auto& corner : p.corners) c.base.extend(tessellate::cornerPosition(frames, t, corner));
-      all.push_back(c);
-    }
+    for (const auto& p : patches) all.push_back({p, tessellate::patchBox(frames, p)});
   }
   return all;
 }
@@ -236,6 +228,7 @@ geometry::Box3 DisplacedSurface::displacedBox(const geometry::Box3& keepInside) 
   geometry::Box3 box;
   std::unordered_set<std::uint64_t> done;  // (triangle, patch) already displaced
   std::vector<std::uint32_t> order(T);
+  std::vector<double> reachExtreme(T);  // of each base triangle, along the current face
   std::vector<tessellate::Patch> patches;
   for (int axis = 0; axis < 3; ++axis)
     for (int side = 0; side < 2; ++side) {
@@ -243,8 +236,8 @@ geometry::Box3 DisplacedSurface::displacedBox(const geometry::Box3& keepInside) 
       // outwards (lo as is, hi negated).
       auto extreme = [&](const geometry::Box3& b) { return side ? -b.hi[axis] : b.lo[axis]; };
       std::iota(order.begin(), order.end(), 0u);
-      std::stable_sort(order.begin(), order.end(),
-                       [&](auto a, auto b) { return extreme(reachOf(a, base[a])) < extreme(reachOf(b, base[b])); });
+      for (std::uint32_t t = 0; t < T; ++t) reachExtreme[t] = extreme(reachOf(t, base[t]));
+      std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return reachExtreme[a] < reachExtreme[b]; });
       // A patch matters if it can reach beyond this: the next voxel centre
       // outside the face (a centre on the face is inside, so reaching it
       // counts), or the outside of keepInside.
@@ -267,14 +260,12 @@ geometry::Box3 DisplacedSurface::displacedBox(const geometry::Box3& keepInside) 
               while (inTriangle < patches.size()) {
                 const tessellate::Patch& p = patches[inTriangle];
                 const std::uint64_t key = std::uint64_t(p.triangle) << 32 | inTriangle++;
-                geometry::Box3 b;
-                for (const auto& c : p.corners) b.extend(tessellate::cornerPosition(frames, p.triangle, c));
-                if (extreme(reachOf(p.triangle, b)) < matters() && done.insert(key).second) {
+                if (extreme(reachOf(p.triangle, tessellate::patchBox(frames, p))) < matters() && done.insert(key).second) {
                   out.push_back(p);
                   return true;
                 }
               }
-              if (next >= order.size() || extreme(reachOf(order[next], base[order[next]])) >= matters()) return false;
+              if (next >= order.size() || reachExtreme[order[next]] >= matters()) return false;
               patches.clear();
               inTriangle = 0;
               tessellate::splitTriangle(frames, order[next++], patchEdge_, patches);

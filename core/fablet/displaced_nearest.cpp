@@ -55,7 +55,7 @@ void DisplacedNearest::buildPatches() {
   corners.reserve(3 * patches_.size());
   for (const tessellate::Patch& p : patches_) {
     const auto i = static_cast<std::uint32_t>(corners.size());
-    for (const auto& c : p.corners) corners.push_back(glm::vec3(tessellate::cornerPosition(frames, p.triangle, c)));
+    for (const glm::dvec3& c : tessellate::patchCorners(frames, p)) corners.push_back(glm::vec3(c));
     flat.push_back({i, i + 1, i + 2});
   }
   flat_ = std::make_unique<NearestSurface>(std::move(corners), std::move(flat));
@@ -161,9 +161,8 @@ MicroHit DisplacedNearest::narrow(const glm::vec3& centre, float radius,
 void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
   const tessellate::SurfaceFrames& frames = phase_.frames();
   auto flatOf = [&](const tessellate::Patch& patch) {
-    std::array<glm::vec3, 3> flat;
-    for (int c = 0; c < 3; ++c) flat[c] = glm::vec3(tessellate::cornerPosition(frames, patch.triangle, patch.corners[c]));
-    return flat;
+    const std::array<glm::dvec3, 3> c = tessellate::patchCorners(frames, patch);
+    return std::array<glm::vec3, 3>{glm::vec3(c[0]), glm::vec3(c[1]), glm::vec3(c[2])};
   };
   // A patch of a triangle whose bound is 0 is its flat triangle (its micro
   // triangles tile it), searched as one triangle; the rest are displaced.

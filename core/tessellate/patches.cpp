@@ -123,6 +123,17 @@ glm::dvec3 cornerPosition(const SurfaceFrames& frames, std::uint32_t t, const Pa
   return frames.position({t, c.weights});
 }
 
+std::array<glm::dvec3, 3> patchCorners(const SurfaceFrames& frames, const Patch& p) {
+  return {cornerPosition(frames, p.triangle, p.corners[0]), cornerPosition(frames, p.triangle, p.corners[1]),
+          cornerPosition(frames, p.triangle, p.corners[2])};
+}
+
+geometry::Box3 patchBox(const SurfaceFrames& frames, const Patch& p) {
+  geometry::Box3 b;
+  for (const glm::dvec3& c : patchCorners(frames, p)) b.extend(c);
+  return b;
+}
+
 void splitTriangle(const SurfaceFrames& frames, std::uint32_t t, double maxEdge, std::vector<Patch>& out) {
   Patch base;
   base.triangle = t;

@@ -44,6 +44,10 @@ double alongEdge(const SurfaceFrames& frames, std::uint32_t t, int e, const Patc
 // shares it would compute it.
 glm::dvec3 cornerPosition(const SurfaceFrames& frames, std::uint32_t t, const PatchCorner& c);
 
+// A patch's three corners, and their box, as cornerPosition gives them.
+std::array<glm::dvec3, 3> patchCorners(const SurfaceFrames& frames, const Patch& p);
+geometry::Box3 patchBox(const SurfaceFrames& frames, const Patch& p);
+
 // The length of the patch edge from a to b, the same whichever patch asks.
 double patchEdgeLength(const SurfaceFrames& frames, std::uint32_t t, const PatchCorner& a, const PatchCorner& b);
 
