@@ -1,10 +1,15 @@
 #pragma once
 // Error carried by a run of cells (a row buffer or the inter-layer plane of
-// error diffusion): one float per material channel, plus a bit mask per
-// cell of the channels that may be nonzero. Values outside a cell's mask
-// are always zero, so a voxel reads, moves and clears only the channels
-// that reached it - one or two in a typical print - rather than every
-// channel the print uses (24 on a plate of mixed parts).
+// error diffusion): one float per material channel.
+//
+// A print of a few materials (up to kMaxDenseChannels, nearly every print)
+// is *dense*: a voxel reads, clears and adds every channel of a cell, a
+// fixed, branch-free handful of floats. A print of more materials is
+// *sparse*: each cell also keeps a bit mask of the channels that may be
+// nonzero (values outside it are always zero), so a voxel touches only the
+// channels that reached it - one or two - rather than every channel the
+// print uses (24 on a plate of mixed parts). Both give the same sums: a
+// channel the mask leaves out holds zero, and adding zero changes nothing.
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -16,7 +21,11 @@ using ChannelMask = std::uint64_t;  // bit c = channel c; a world has at most 64
 
 class ErrorCells {
  public:
-  static std::size_t bytesPerCell(std::size_t channels) { return channels * sizeof(float) + sizeof(ChannelMask); }
+  static constexpr int kMaxDenseChannels = 4;
+  static bool isDense(int channels) { return channels <= kMaxDenseChannels; }
+  static std::size_t bytesPerCell(std::size_t channels) {
+    return channels * sizeof(float) + (isDense(int(channels)) ? 0 : sizeof(ChannelMask));
+  }
 
   // `cells` cells of `channels` channels, all zero, holding no spare capacity.
   void reset(std::size_t cells, int channels);
@@ -24,8 +33,31 @@ class ErrorCells {
   void widen(int channels);
   std::size_t heldBytes() const { return values_.capacity() * sizeof(float) + masks_.capacity() * sizeof(ChannelMask); }
 
-  // e[c] += value of c, for the channels in the cell's mask, and clears the
-  // cell. Returns the mask.
+  // Dense cells of C channels: e[c] += value (read, or drain: and clear);
+  // value += w * values[c]; value = w * values[c].
+  template <int C>
+  void readDense(std::size_t cell, float* e) const {
+    const float* v = &values_[cell * C];
+    for (int c = 0; c < C; ++c) e[c] += v[c];
+  }
+  template <int C>
+  void drainDense(std::size_t cell, float* e) {
+    float* v = &values_[cell * C];
+    for (int c = 0; c < C; ++c) e[c] += v[c], v[c] = 0;
+  }
+  template <int C>
+  void addDense(std::size_t cell, const float* values, float w) {
+    float* v = &values_[cell * C];
+    for (int c = 0; c < C; ++c) v[c] += w * values[c];
+  }
+  template <int C>
+  void assignDense(std::size_t cell, const float* values, float w) {
+    float* v = &values_[cell * C];
+    for (int c = 0; c < C; ++c) v[c] = w * values[c];
+  }
+
+  // Sparse cells: e[c] += value of c, for the channels in the cell's mask,
+  // and clears the cell. Returns the mask.
   ChannelMask drainInto(std::size_t cell, float* e) {
     const ChannelMask mask = masks_[cell];
     masks_[cell] = 0;
@@ -43,25 +75,27 @@ class ErrorCells {
     float* v = &values_[cell * channels_];
     for (int i = 0; i < n; ++i) v[list[i]] += w * values[i];
   }
-  // Moves cell `from` of `src` into cell `to` of this, which must be clear.
-  void moveFrom(std::size_t to, ErrorCells& src, std::size_t from) {
-    const ChannelMask mask = src.masks_[from];
-    if (!mask) return;
-    src.masks_[from] = 0;
-    masks_[to] = mask;
-    float* dst = &values_[to * channels_];
-    float* v = &src.values_[from * channels_];
-    for (ChannelMask b = mask; b; b &= b - 1) {
-      const int c = std::countr_zero(b);
-      dst[c] = v[c];
-      v[c] = 0;
-    }
+  // Sets the cell to w * values[i] in channel list[i], i < n (the bits of
+  // `mask`), and zero elsewhere.
+  void assign(std::size_t cell, ChannelMask mask, const int* list, const float* values, int n, float w) {
+    clear(cell);
+    add(cell, mask, list, values, n, w);
   }
 
+  // Either kind: zeroes the cell.
+  void clear(std::size_t cell);
+  // Cells [to, to + n) become the 3x3 binomial sums (1 2 1 by 1 2 1, not
+  // normalised) of rows `lower`, `middle`, `upper` around their cells
+  // [from, from + n): the gather form of every cell of those rows sending
+  // to its 3x3 neighbours. The rows need a cell either side (from >= 1, from + n < their size).
+  void setBinomial(std::size_t to, std::size_t n, const ErrorCells& lower, const ErrorCells& middle,
+                   const ErrorCells& upper, std::size_t from);
+
  private:
+  std::size_t cells_ = 0;
   int channels_ = 0;
-  std::vector<float> values_;  // cell * channels_ + c
-  std::vector<ChannelMask> masks_;
+  std::vector<float> values_;      // cell * channels_ + c
+  std::vector<ChannelMask> masks_;  // sparse cells only
 };
 
 }  // namespace openfab::dither

@@ -1,5 +1,6 @@
 #include "core/dither/layer_diffuser.h"
 
+#include <algorithm>
 #include <bit>
 
 namespace openfab::dither {
@@ -38,6 +39,9 @@ LayerDiffuser::LayerDiffuser(const engine::MixtureGrid& mixtures, const Material
       if (solid >> t & 1) total += kLayerTaps[t].weight;
     for (int t = 0; t < 4; ++t) layerWeight_[solid][t] = total > 0 ? share * kLayerTaps[t].weight / total : 0.f;
   }
+  // Up-taps: a voxel's error times upScale_ is what each of its 3x3
+  // cells above gets per unit of binomial weight (the rows' gather,
+  // ErrorCells::setBinomial, applies the weights).
   for (int anySolid = 0; anySolid < 2; ++anySolid) {
     const float layerShare = anySolid ? kInLayerShare : 0.f;
     for (int xs = 0; xs < 4; ++xs)
@@ -45,15 +49,15 @@ LayerDiffuser::LayerDiffuser(const engine::MixtureGrid& mixtures, const Material
         float total = 0;
         for (const Tap& t : kVolumeTaps)
           if (inside(t.dx, xs) && inside(t.dy, ys)) total += t.weight;
-        for (int t = 0; t < 9; ++t) upWeight_[anySolid][xs][ys][t] = (1 - layerShare) * kVolumeTaps[t].weight / total;
+        upScale_[anySolid][xs][ys] = (1 - layerShare) / total;
       }
   }
   const int C = channels.count();
   cur_.reset(nx, C);
   next_.reset(nx, C);
   if (plane) {
-    pendCur_.reset(nx, C);
-    pendNext_.reset(nx, C);
+    for (ErrorCells& row : up_) row.reset(nx + 2, C);
+    zero_.reset(nx + 2, C);
   }
 }
 
@@ -65,117 +69,185 @@ void LayerDiffuser::begin(std::size_t base, int globalLayer, float* debt, std::u
 }
 
 void LayerDiffuser::rows(int y0, int y1) {
-  if (plane_)
-    scan<true>(y0, y1);
-  else
-    scan<false>(y0, y1);
-}
-
-template <bool kVolume>
-void LayerDiffuser::scan(int y0, int y1) {
-  for (int y = y0; y < y1; ++y) {
-    std::uint8_t* row = out_ + std::size_t(y) * nx_;
-    if ((y + layer_) & 1)
-      for (int x = nx_ - 1; x >= 0; --x) row[x] = visit<kVolume, -1>(x, y);
-    else
-      for (int x = 0; x < nx_; ++x) row[x] = visit<kVolume, 1>(x, y);
-    // Every cell of the row was visited, hence cleared: the buffers of
-    // this row serve the row after next.
-    std::swap(cur_, next_);
-    if (kVolume) std::swap(pendCur_, pendNext_);
+  switch (channels_.count()) {
+    case 1: return scanDense<1>(y0, y1);
+    case 2: return scanDense<2>(y0, y1);
+    case 3: return scanDense<3>(y0, y1);
+    case 4: return scanDense<4>(y0, y1);
+    default: return scanDense<0>(y0, y1);
   }
 }
 
-template <bool kVolume, int kDir>
-engine::MaterialSlot LayerDiffuser::visit(int x, int y) {
+template <int kDense>
+void LayerDiffuser::scanDense(int y0, int y1) {
+  static_assert(kDense <= ErrorCells::kMaxDenseChannels);
+  if (plane_)
+    scan<true, kDense>(y0, y1);
+  else
+    scan<false, kDense>(y0, y1);
+}
+
+template <bool kVolume, int kDense>
+void LayerDiffuser::scan(int y0, int y1) {
+  // A dense print's debt lives in locals for the scan, which the compiler
+  // keeps in registers: through debt_ it would reload it after every store
+  // into a cell, which might alias it.
+  float local[kDense > 0 ? kDense : 1];
+  float* debt = debt_;
+  if constexpr (kDense > 0) debt = std::copy_n(debt_, kDense, local) - kDense;
+  for (int y = y0; y < y1; ++y) {
+    std::uint8_t* row = out_ + std::size_t(y) * nx_;
+    if ((y + layer_) & 1)
+      for (int x = nx_ - 1; x >= 0; --x) row[x] = visit<kVolume, -1, kDense>(x, y, debt);
+    else
+      for (int x = 0; x < nx_; ++x) row[x] = visit<kVolume, 1, kDense>(x, y, debt);
+    // Every cell of the row was visited, hence cleared: the buffers of
+    // this row serve the row after next.
+    std::swap(cur_, next_);
+    if (kVolume) sendUp(y);
+  }
+  if constexpr (kDense > 0) std::copy_n(local, kDense, debt_);
+}
+
+template <bool kVolume, int kDir, int kDense>
+[[gnu::always_inline]] inline engine::MaterialSlot LayerDiffuser::visit(int x, int y, float* debt) {
   const std::size_t cell = std::size_t(y) * nx_ + x;
   const std::size_t v = base_ + cell;
   const int n = mix_.size(v);
   const engine::MaterialSlot* materials = mix_.materials(v).data();
+  const engine::Shares quantities = mix_.quantities(v);
   ChannelMask own = 0;
   for (int i = 0; i < n; ++i) own |= ChannelMask(1) << channels_.channelOf(materials[i]);
-  float* e = e_.data();
-  ChannelMask arrived = cur_.drainInto(x, e);
-  if (kVolume) {
-    arrived |= plane_->drainInto(cell, e);
-    plane_->moveFrom(cell, pendCur_, x);  // error this layer already sent up to this cell
-  }
   // A voxel only holds error of its own materials: the rest goes to the
-  // debt, and it takes the debt of its own materials.
-  for (ChannelMask b = arrived & ~own; b; b &= b - 1) {
-    const int c = std::countr_zero(b);
-    debt_[c] += e[c];
-    e[c] = 0;
-  }
-  if (n == 0) return 0;  // void
+  // debt, and it takes the debt of its own materials. It takes, among its
+  // own materials, the one with the largest corrected quantity; ties go to
+  // the lower slot, whatever order the volume stage listed the materials
+  // in. The choice is as good as random (it is the dither), so it is made
+  // with selects rather than branches.
+  //
+  // `sent` is the error to send: dense, every channel (those not the
+  // voxel's are zero); sparse, the voxel's channels in list order.
+  float sent[engine::kMaxMaterialsPerVoxel];
   int list[engine::kMaxMaterialsPerVoxel];
   int k = 0;
-  for (ChannelMask b = own; b; b &= b - 1) {
-    const int c = std::countr_zero(b);
-    e[c] += debt_[c];
-    debt_[c] = 0;
-    list[k++] = c;
+  engine::MaterialSlot bestSlot = 0;
+  if constexpr (kDense > 0) {
+    // Every index into the locals is a constant, so they stay in
+    // registers (a store by a computed index and a wider load after it
+    // stall on store forwarding).
+    float e[kDense] = {};
+    cur_.drainDense<kDense>(x, e);
+    if (kVolume) plane_->readDense<kDense>(cell, e);  // rewritten once this layer's rows around it are done
+    if (n == 0) {  // void: sends nothing up
+      for (int c = 0; c < kDense; ++c) debt[c] += e[c];
+      if (kVolume) up_[y % 3].clear(x + 1);
+      return 0;
+    }
+    float q[kDense] = {};
+    for (int i = 0; i < n; ++i) {
+      const int ch = channels_.channelOf(materials[i]);
+      for (int c = 0; c < kDense; ++c) q[c] = ch == c ? quantities[i] : q[c];
+    }
+    float bestValue = 0;
+    int best = -1;
+    for (int c = 0; c < kDense; ++c) {
+      const bool mine = own >> c & 1;
+      debt[c] += mine ? 0.f : e[c];
+      e[c] = mine ? (e[c] + debt[c]) + q[c] : 0.f;
+      debt[c] = mine ? 0.f : debt[c];
+      const engine::MaterialSlot slot = channels_.slotOf(c);
+      const bool better = mine && (best < 0 || e[c] > bestValue || (e[c] == bestValue && slot < bestSlot));
+      best = better ? c : best;
+      bestValue = better ? e[c] : bestValue;
+      bestSlot = better ? slot : bestSlot;
+    }
+    for (int c = 0; c < kDense; ++c) sent[c] = c == best ? e[c] - 1 : e[c];
+  } else {
+    float* e = e_.data();
+    ChannelMask arrived = cur_.drainInto(x, e);
+    if (kVolume) arrived |= plane_->drainInto(cell, e);
+    for (ChannelMask b = arrived & ~own; b; b &= b - 1) {
+      const int c = std::countr_zero(b);
+      debt[c] += e[c];
+      e[c] = 0;
+    }
+    if (n == 0) {
+      if (kVolume) up_[y % 3].clear(x + 1);
+      return 0;
+    }
+    for (ChannelMask b = own; b; b &= b - 1) {
+      const int c = std::countr_zero(b);
+      e[c] += debt[c];
+      debt[c] = 0;
+      list[k++] = c;
+    }
+    int best = channels_.channelOf(materials[0]);
+    e[best] += quantities[0];
+    float bestValue = e[best];
+    bestSlot = materials[0];
+    for (int i = 1; i < n; ++i) {
+      const int c = channels_.channelOf(materials[i]);
+      e[c] += quantities[i];
+      const bool better = e[c] > bestValue || (e[c] == bestValue && materials[i] < bestSlot);
+      best = better ? c : best;
+      bestValue = better ? e[c] : bestValue;
+      bestSlot = better ? materials[i] : bestSlot;
+    }
+    e[best] -= 1;
+    // Copied out of e_ so that the compiler need not reload it after every
+    // store into a cell; e_ is left zero for the next voxel.
+    for (int i = 0; i < k; ++i) sent[i] = e[list[i]], e[list[i]] = 0;
   }
-  const engine::Shares quantities = mix_.quantities(v);
-  int best = channels_.channelOf(materials[0]);
-  e[best] += quantities[0];
-  float bestValue = e[best];
-  engine::MaterialSlot bestSlot = materials[0];
-  for (int i = 1; i < n; ++i) {
-    const int c = channels_.channelOf(materials[i]);
-    e[c] += quantities[i];
-    // Ties go to the lower slot, whatever order the volume stage listed
-    // the materials in. The choice is as good as random (it is the
-    // dither), so it is made with selects rather than a branch.
-    const bool better = e[c] > bestValue || (e[c] == bestValue && materials[i] < bestSlot);
-    best = better ? c : best;
-    bestValue = better ? e[c] : bestValue;
-    bestSlot = better ? materials[i] : bestSlot;
-  }
-  e[best] -= 1;
-  // The error to send, copied out of e_ so that the compiler need not
-  // reload it after every store into a cell.
-  float sent[engine::kMaxMaterialsPerVoxel];
-  for (int i = 0; i < k; ++i) sent[i] = e[list[i]], e[list[i]] = 0;
-  spread<kVolume, kDir>(x, y, own, list, sent, k);
+  spread<kVolume, kDir, kDense>(x, y, own, list, sent, k, debt);
   return bestSlot;
 }
 
-template <bool kVolume, int kDir>
-void LayerDiffuser::spread(int x, int y, ChannelMask own, const int* list, const float* e, int n) {
+template <bool kVolume, int kDir, int kDense>
+[[gnu::always_inline]] inline void LayerDiffuser::spread(int x, int y, ChannelMask own, const int* list,
+                                                          const float* e, int n, float* debt) {
   const std::size_t cell = std::size_t(y) * nx_ + x;
+  auto send = [&](ErrorCells& to, std::size_t at, float w) {
+    if constexpr (kDense > 0)
+      to.addDense<kDense>(at, e, w);
+    else
+      to.add(at, own, list, e, n, w);
+  };
   const int ahead = x + kDir, behind = x - kDir;
   const bool aheadIn = ahead >= 0 && ahead < nx_, behindIn = behind >= 0 && behind < nx_, below = y + 1 < ny_;
   const int solid = (aheadIn && this->solid(cell + kDir)) | (below && behindIn && this->solid(cell + nx_ - kDir)) << 1 |
                     (below && this->solid(cell + nx_)) << 2 | (below && aheadIn && this->solid(cell + nx_ + kDir)) << 3;
   if (solid) {
     const float* w = layerWeight_[solid];
-    if (solid & 1) cur_.add(ahead, own, list, e, n, w[0]);
-    if (solid & 2) next_.add(behind, own, list, e, n, w[1]);
-    if (solid & 4) next_.add(x, own, list, e, n, w[2]);
-    if (solid & 8) next_.add(ahead, own, list, e, n, w[3]);
+    if (solid & 1) send(cur_, ahead, w[0]);
+    if (solid & 2) send(next_, behind, w[1]);
+    if (solid & 4) send(next_, x, w[2]);
+    if (solid & 8) send(next_, ahead, w[3]);
   } else if (!kVolume) {
-    for (int i = 0; i < n; ++i) debt_[list[i]] += e[i];  // no neighbour can take it
+    // No neighbour can take it.
+    if constexpr (kDense > 0)
+      for (int c = 0; c < kDense; ++c) debt[c] += e[c];
+    else
+      for (int i = 0; i < n; ++i) debt[list[i]] += e[i];
   }
   if (!kVolume) return;
+  // Up: the voxel's share for the next layer waits in its row's buffer
+  // until sendUp() gathers the rows into the plane.
   const int xs = (x > 0) | (x + 1 < nx_) << 1, ys = (y > 0) | (y + 1 < ny_) << 1;
-  const float* w = upWeight_[solid != 0][xs][ys];
-  // Cells of the plane this layer has read take the error directly; the
-  // others keep it pending until they are read. Away from the layer's
-  // edges (nearly every voxel) all nine taps exist.
-  auto up = [&](int t) {
-    const Tap& tap = kVolumeTaps[t];
-    if (tap.dy < 0 || (tap.dy == 0 && tap.dx * kDir <= 0))
-      plane_->add(cell + std::ptrdiff_t(tap.dy) * nx_ + tap.dx, own, list, e, n, w[t]);
-    else
-      (tap.dy == 0 ? pendCur_ : pendNext_).add(x + tap.dx, own, list, e, n, w[t]);
-  };
-  if (xs == 3 && ys == 3) {
-    for (int t = 0; t < 9; ++t) up(t);
-    return;
-  }
-  for (int t = 0; t < 9; ++t)
-    if (inside(kVolumeTaps[t].dx, xs) && inside(kVolumeTaps[t].dy, ys)) up(t);
+  const float scale = upScale_[solid != 0][xs][ys];
+  if constexpr (kDense > 0)
+    up_[y % 3].assignDense<kDense>(x + 1, e, scale);
+  else
+    up_[y % 3].assign(x + 1, own, list, e, n, scale);
+}
+
+void LayerDiffuser::sendUp(int y) {
+  // Rows y-2..y are in the buffers; rows outside the layer send nothing.
+  auto sent = [&](int row) -> const ErrorCells& { return row < 0 || row >= ny_ ? zero_ : up_[row % 3]; };
+  const std::size_t nx = nx_;
+  // This layer has read plane row y-1 (and, after its last row, row y):
+  // it now takes what this layer sends up.
+  if (y >= 1) plane_->setBinomial((y - 1) * nx, nx, sent(y - 2), sent(y - 1), sent(y), 1);
+  if (y == ny_ - 1) plane_->setBinomial(y * nx, nx, sent(y - 1), sent(y), sent(y + 1), 1);
 }
 
 }  // namespace openfab::dither

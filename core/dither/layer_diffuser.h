@@ -9,7 +9,7 @@
 // edges, come from tables built once, so no voxel divides.
 //
 // A LayerDiffuser holds the row buffers of one layer in flight, about
-// 4 * nx * ErrorCells::bytesPerCell(channels) bytes; rows of a layer may be
+// kRowBuffers * nx * ErrorCells::bytesPerCell(channels) bytes; rows of a layer may be
 // run in several calls (the 3D wavefront runs them band by band).
 #include <cstdint>
 #include <vector>
@@ -21,7 +21,9 @@ namespace openfab::dither {
 
 class LayerDiffuser {
  public:
-  static constexpr int kRowBuffers = 4;  // in-layer: this row, next row; Volume: pending for both
+  // In-layer: this row, next row; Volume: also what the last three rows
+  // send up, and a row of zeros.
+  static constexpr int kRowBuffers = 6;
 
   // `plane` null: Layer mode (Floyd-Steinberg in the layer only). Otherwise
   // Volume mode: `plane` holds, per cell of the layer, the error sent up
@@ -39,13 +41,19 @@ class LayerDiffuser {
 
  private:
   // Templates: the mode and the scan direction are fixed per row, and the
-  // per-voxel branches on them cost ~15 % of the scan.
-  template <bool kVolume>
+  // per-voxel branches on them cost ~15 % of the scan. kDense is the
+  // channel count of a dense print (ErrorCells), 0 for a sparse one.
+  template <int kDense>
+  void scanDense(int y0, int y1);
+  template <bool kVolume, int kDense>
   void scan(int y0, int y1);
-  template <bool kVolume, int kDir>
-  engine::MaterialSlot visit(int x, int y);
-  template <bool kVolume, int kDir>
-  void spread(int x, int y, ChannelMask own, const int* list, const float* sent, int n);
+  template <bool kVolume, int kDir, int kDense>
+  engine::MaterialSlot visit(int x, int y, float* debt);
+  template <bool kVolume, int kDir, int kDense>
+  void spread(int x, int y, ChannelMask own, const int* list, const float* sent, int n, float* debt);
+  // Volume: after row y, writes the plane rows this layer has finished
+  // sending to (row y-1, and row y after the last row).
+  void sendUp(int y);
   bool solid(std::size_t cell) const { return mix_.size(base_ + cell) > 0; }
 
   const engine::MixtureGrid& mix_;
@@ -55,11 +63,14 @@ class LayerDiffuser {
   // In-layer taps (ahead, behind-below, below, ahead-below), by the mask of
   // which of them are non-void.
   float layerWeight_[16][4];
-  // Taps to the next layer's 3x3 cells, by [any in-layer tap non-void]
-  // [x inside on the left | right << 1][same for y].
-  float upWeight_[2][4][4][9];
-  ErrorCells cur_, next_, pendCur_, pendNext_;
-  std::vector<float> e_;  // corrected error of the voxel being visited; zero between voxels
+  // What a voxel sends up per unit of binomial weight, by [any in-layer tap
+  // non-void][x inside on the left | right << 1][same for y].
+  float upScale_[2][4][4];
+  ErrorCells cur_, next_;
+  // Volume: what row y sends up, in up_[y % 3], one cell of padding either
+  // side; zero_ stands for the rows outside the layer.
+  ErrorCells up_[3], zero_;
+  std::vector<float> e_;  // sparse: corrected error of the voxel being visited; zero between voxels
   std::size_t base_ = 0;
   int layer_ = 0;
   float* debt_ = nullptr;

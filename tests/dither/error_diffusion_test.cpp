@@ -122,10 +122,10 @@ TEST(VolumeDiffusion, HoldsOneLayerOfErrorsHoweverTallThePrint) {
   p.mixture = [](int x, int, int z) { return Mixture{{1, 2}, {float(x) / 29, 1 - float(x) / 29}}; };
   ErrorDiffusionDitherer d(DiffusionMode::Volume);
   const SlabShape slab{30, 20, 8, 0};
-  // The plane, and four rows for each of the two layers in flight; a cell
-  // is a float per channel and a mask of the channels it holds.
-  const std::size_t cell = 2 * sizeof(float) + sizeof(ChannelMask);
-  EXPECT_EQ(d.bytesFor(slab), (20 + 2 * 4) * 30 * cell);
+  // The plane, and six rows for each of the two layers in flight; a cell
+  // of a two-material print is a float per channel, no mask.
+  const std::size_t cell = 2 * sizeof(float);
+  EXPECT_EQ(d.bytesFor(slab), (20 + 2 * 6) * 30 * cell);
   for (int z0 = 0; z0 < p.nz; z0 += 8) {
     const engine::MixtureGrid grid = testing::slabGrid(p, z0, 8);
     std::vector<std::uint8_t> slots(grid.voxelCount());
