@@ -8,15 +8,24 @@
 
 namespace openfab::dither {
 
-void DitherQuality::Windows::reset(std::size_t windows, int channels) {
+namespace {
+constexpr std::uint64_t kUnits = engine::Shares::kUnits;
+}  // namespace
+
+void DitherQuality::Windows::reset(std::size_t windows, int c) {
+  channels = c;
   count.assign(windows, 0);
-  target.assign(channels, std::vector<double>(windows, 0));
-  achieved.assign(channels, std::vector<double>(windows, 0));
+  target.assign(windows * c, 0);
+  achieved.assign(windows * c, 0);
 }
 
-void DitherQuality::Windows::widen(int channels) {
-  target.resize(channels, std::vector<double>(count.size(), 0));
-  achieved.resize(channels, std::vector<double>(count.size(), 0));
+void DitherQuality::Windows::widen(int c) {
+  if (c == channels) return;
+  std::vector<std::uint64_t> t(count.size() * c, 0), a(count.size() * c, 0);
+  for (std::size_t w = 0; w < count.size(); ++w)
+    for (int k = 0; k < channels; ++k) t[w * c + k] = target[w * channels + k], a[w * c + k] = achieved[w * channels + k];
+  target = std::move(t), achieved = std::move(a);
+  channels = c;
 }
 
 void DitherQuality::widenAll() {
@@ -28,14 +37,28 @@ void DitherQuality::widenAll() {
 }
 
 void DitherQuality::flush(Windows& w, std::vector<double>& errorSum, std::vector<double>& windowsCounted) {
+  const int C = w.channels;
   for (std::size_t i = 0; i < w.count.size(); ++i) {
     if (w.count[i] == 0) continue;
-    for (int c = 0; c < channels_.count(); ++c) {
-      errorSum[c] += std::abs(w.target[c][i] - w.achieved[c][i]) / w.count[i];
+    for (int c = 0; c < C; ++c) {
+      const double target = double(w.target[i * C + c]) / kUnits, achieved = double(w.achieved[i * C + c]);
+      errorSum[c] += std::abs(target - achieved) / w.count[i];
       windowsCounted[c] += 1;
-      w.target[c][i] = w.achieved[c][i] = 0;
+      w.target[i * C + c] = w.achieved[i * C + c] = 0;
     }
     w.count[i] = 0;
+  }
+}
+
+void DitherQuality::addLayerToBand() {
+  const int C = layer_.channels;
+  for (std::size_t i = 0; i < layer_.count.size(); ++i) {
+    voxels_ += layer_.count[i];
+    band_.count[i] += layer_.count[i];
+    for (int c = 0; c < C; ++c) {
+      target_[c] += layer_.target[i * C + c], achieved_[c] += layer_.achieved[i * C + c];
+      band_.target[i * C + c] += layer_.target[i * C + c], band_.achieved[i * C + c] += layer_.achieved[i * C + c];
+    }
   }
 }
 
@@ -50,6 +73,7 @@ void DitherQuality::addSlab(const engine::MixtureGrid& mixtures, const SlabShape
   const std::size_t wx = (nx_ + kWindow - 1) / kWindow, wy = (ny_ + kWindow - 1) / kWindow;
   if (layer_.count.empty()) layer_.reset(wx * wy, channels_.count()), band_.reset(wx * wy, channels_.count());
   widenAll();
+  const int C = channels_.count();
   const std::size_t layerSize = std::size_t(nx_) * ny_;
   for (int z = 0; z < shape.nz; ++z) {
     const int band = (shape.firstLayer + z) / kWindow;
@@ -57,37 +81,23 @@ void DitherQuality::addSlab(const engine::MixtureGrid& mixtures, const SlabShape
       flush(band_, error3d_, windows3d_);
       band_index_ = band;
     }
-    // Rows of windows in parallel: each touches only its own windows, and
-    // its share of the totals is added in row order, so the report does
-    // not depend on the thread count.
-    std::vector<Totals> rows(wy, Totals{0, std::vector<double>(channels_.count(), 0.0),
-                                        std::vector<double>(channels_.count(), 0.0)});
+    // Rows of windows in parallel: each touches only its own windows.
     tbb::parallel_for(std::size_t(0), wy, [&](std::size_t row) {
-      Totals& t = rows[row];
       for (int y = int(row) * kWindow; y < std::min(ny_, int(row + 1) * kWindow); ++y)
         for (int x = 0; x < nx_; ++x) {
           const std::size_t v = z * layerSize + std::size_t(y) * nx_ + x;
-          const auto materials = mixtures.materials(v);
-          if (materials.empty()) continue;
+          const int n = mixtures.size(v);
+          if (n == 0) continue;
           const std::size_t w = row * wx + x / kWindow;
-          const auto quantities = mixtures.quantities(v);
-          ++t.voxels;
-          layer_.count[w] += 1, band_.count[w] += 1;
-          for (std::size_t i = 0; i < materials.size(); ++i) {
-            const int c = channels_.channelOf(materials[i]);
-            t.target[c] += quantities[i];
-            layer_.target[c][w] += quantities[i];
-            band_.target[c][w] += quantities[i];
-          }
+          const engine::MaterialSlot* materials = mixtures.materials(v).data();
+          const engine::Shares shares = mixtures.quantities(v);
+          layer_.count[w] += 1;
+          for (int i = 0; i < n; ++i) layer_.target[w * C + channels_.channelOf(materials[i])] += shares.units(i);
           // A slot outside the voxel's mixture still counts as achieved.
-          const int got = slots[v] ? channels_.channelOf(slots[v]) : -1;
-          if (got >= 0) t.achieved[got] += 1, layer_.achieved[got][w] += 1, band_.achieved[got][w] += 1;
+          if (slots[v]) layer_.achieved[w * C + channels_.channelOf(slots[v])] += 1;
         }
     });
-    for (const Totals& t : rows) {
-      voxels_ += t.voxels;
-      for (int c = 0; c < channels_.count(); ++c) target_[c] += t.target[c], achieved_[c] += t.achieved[c];
-    }
+    addLayerToBand();
     flush(layer_, error2d_, windows2d_);
   }
 }
@@ -99,7 +109,8 @@ std::vector<DitherQuality::Material> DitherQuality::materials() const {
   for (int c = 0; c < channels_.count(); ++c) {
     Material m;
     m.slot = channels_.slotOf(c);
-    if (voxels_) m.targetFraction = target_[c] / voxels_, m.achievedFraction = achieved_[c] / voxels_;
+    if (voxels_)
+      m.targetFraction = double(target_[c]) / kUnits / voxels_, m.achievedFraction = double(achieved_[c]) / voxels_;
     if (windows2d_[c]) m.localError2d = error2d_[c] / windows2d_[c];
     if (windows3d_[c]) m.localError3d = error3d_[c] / windows3d_[c];
     out.push_back(m);

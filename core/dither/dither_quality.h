@@ -7,6 +7,7 @@
 // layer and over 8x8x8 windows (aligned to x, y = 0 and to global layers
 // that are multiples of 8; windows without material are skipped). Memory:
 // one set of window sums per 8x8 column for the 8-layer band in progress.
+#include <cstdint>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -36,23 +37,25 @@ class DitherQuality {
   nlohmann::json toJson() const;
 
  private:
-  struct Windows {  // per window: voxel count, then per channel target / achieved sums
-    std::vector<double> count;
-    std::vector<std::vector<double>> target, achieved;
+  // Sums per window in whole units of engine::Shares (1/32768 of a
+  // voxel): integers, exact however the voxels are split among threads.
+  struct Windows {
+    int channels = 0;
+    std::vector<std::uint32_t> count;                // voxels per window
+    std::vector<std::uint64_t> target, achieved;     // window * channels + channel
     void reset(std::size_t windows, int channels);
     void widen(int channels);
   };
-  struct Totals {  // of a part of a layer
-    std::size_t voxels;
-    std::vector<double> target, achieved;  // per channel
-  };
-  // Adds the windows' mean absolute errors per channel to sum/counted.
+  // Adds the windows' mean absolute errors per channel to sum/counted and
+  // clears them.
   void flush(Windows& w, std::vector<double>& errorSum, std::vector<double>& windowsCounted);
+  // Adds the layer's windows to the band's and to the print's totals.
+  void addLayerToBand();
   void widenAll();
 
   MaterialChannels channels_;
   std::size_t voxels_ = 0;
-  std::vector<double> target_, achieved_;
+  std::vector<std::uint64_t> target_, achieved_;  // per channel, in units
   std::vector<double> error2d_, windows2d_, error3d_, windows3d_;
   Windows layer_, band_;
   int nx_ = 0, ny_ = 0, band_index_ = -1;

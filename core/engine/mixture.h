@@ -33,6 +33,8 @@ class Shares {
   Shares(const std::uint16_t* units, std::size_t n) : units_(units), n_(n) {}
   std::size_t size() const { return n_; }
   float operator[](std::size_t i) const { return float(units_[i]) * (1.0f / float(kUnits)); }
+  // The share in whole 1/kUnits, for exact integer sums.
+  std::uint32_t units(std::size_t i) const { return units_[i]; }
   static constexpr std::uint32_t kUnits = 32768;  // the whole voxel
 
  private:
