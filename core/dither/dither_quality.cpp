@@ -83,12 +83,11 @@ void DitherQuality::addSlab(const engine::MixtureGrid& mixtures, const SlabShape
     }
     // Rows of windows in parallel: each touches only its own windows.
     tbb::parallel_for(std::size_t(0), wy, [&](std::size_t row) {
-      for (int y = int(row) * kWindow; y < std::min(ny_, int(row + 1) * kWindow); ++y)
-        for (int x = 0; x < nx_; ++x) {
-          const std::size_t v = z * layerSize + std::size_t(y) * nx_ + x;
+      for (int y = int(row) * kWindow; y < std::min(ny_, int(row + 1) * kWindow); ++y) {
+        const std::size_t first = z * layerSize + std::size_t(y) * nx_, end = first + nx_;
+        for (std::size_t v = mixtures.nextSolid(first, end); v < end; v = mixtures.nextSolid(v + 1, end)) {
           const int n = mixtures.size(v);
-          if (n == 0) continue;
-          const std::size_t w = row * wx + x / kWindow;
+          const std::size_t w = row * wx + (v - first) / kWindow;
           const engine::MaterialSlot* materials = mixtures.materials(v).data();
           const engine::Shares shares = mixtures.quantities(v);
           layer_.count[w] += 1;
@@ -96,6 +95,7 @@ void DitherQuality::addSlab(const engine::MixtureGrid& mixtures, const SlabShape
           // A slot outside the voxel's mixture still counts as achieved.
           if (slots[v]) layer_.achieved[w * C + channels_.channelOf(slots[v])] += 1;
         }
+      }
     });
     addLayerToBand();
     flush(layer_, error2d_, windows2d_);

@@ -34,6 +34,14 @@ void ErrorCells::clear(std::size_t cell) {
   masks_[cell] = 0;
 }
 
+void ErrorCells::clear(std::size_t begin, std::size_t end) {
+  if (isDense(channels_)) {
+    std::fill(values_.begin() + begin * channels_, values_.begin() + end * channels_, 0.f);
+    return;
+  }
+  for (std::size_t cell = begin; cell < end; ++cell) clear(cell);
+}
+
 void ErrorCells::setBinomial(std::size_t to, std::size_t n, const ErrorCells& lower, const ErrorCells& middle,
                              const ErrorCells& upper, std::size_t from) {
   const int C = channels_;

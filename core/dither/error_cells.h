@@ -82,8 +82,9 @@ class ErrorCells {
     add(cell, mask, list, values, n, w);
   }
 
-  // Either kind: zeroes the cell.
+  // Either kind: zeroes the cell, or cells [begin, end).
   void clear(std::size_t cell);
+  void clear(std::size_t begin, std::size_t end);
   // Cells [to, to + n) become the 3x3 binomial sums (1 2 1 by 1 2 1, not
   // normalised) of rows `lower`, `middle`, `upper` around their cells
   // [from, from + n): the gather form of every cell of those rows sending

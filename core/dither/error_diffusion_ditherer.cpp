@@ -30,18 +30,18 @@ std::size_t ErrorDiffusionDitherer::bytesFor(const SlabShape& shape) const {
   const std::size_t C = std::max(channels_.count(), expectedMaterials_);
   const std::size_t row = std::size_t(shape.nx) * ErrorCells::bytesPerCell(C);
   if (mode_ == DiffusionMode::Layer) return 2 * row * std::size_t(std::max(1, shape.nz));
-  return std::size_t(shape.ny) * row + kLayersInFlight * LayerDiffuser::kRowBuffers * row;
+  return std::size_t(shape.ny) * (row + 1) + kLayersInFlight * LayerDiffuser::kRowBuffers * row;
 }
 
 void ErrorDiffusionDitherer::preparePlane(const SlabShape& shape) {
   const int C = channels_.count();
   if (shape.nx != planeNx_ || shape.ny != planeNy_ || shape.firstLayer != nextLayer_) {
     // A new print, or layers skipped: errors from elsewhere do not apply.
-    plane_.reset(std::size_t(shape.nx) * shape.ny, C);
+    plane_.reset(shape.nx, shape.ny, C);
     for (auto& debt : debts_) debt.assign(C, 0.f);
   } else if (C != planeChannels_) {
     // A material appeared: widen every cell, keeping the carried errors.
-    plane_.widen(C);
+    plane_.cells.widen(C);
     for (auto& debt : debts_) debt.resize(C, 0.f);
   }
   planeNx_ = shape.nx;

@@ -42,6 +42,7 @@
 
 #include "core/dither/ditherer.h"
 #include "core/dither/error_cells.h"
+#include "core/dither/layer_diffuser.h"
 #include "core/dither/layer_wavefront.h"
 #include "core/dither/material_channels.h"
 
@@ -70,7 +71,7 @@ class ErrorDiffusionDitherer final : public Ditherer {
   int expectedMaterials_;
   MaterialChannels channels_;
   // Volume mode: error sent to the next layer, one cell per (x, y).
-  ErrorCells plane_;
+  ErrorPlane plane_;
   // Volume mode: the debt (see the void rule) of global layer g is
   // debts_[g % kLayersInFlight], as layer g - kLayersInFlight left it.
   std::array<std::vector<float>, kLayersInFlight> debts_;

@@ -28,7 +28,7 @@ bool inside(int d, int sides) { return d == 0 || (d < 0 ? sides & 1 : sides & 2)
 }  // namespace
 
 LayerDiffuser::LayerDiffuser(const engine::MixtureGrid& mixtures, const MaterialChannels& channels, int nx, int ny,
-                             ErrorCells* plane)
+                             ErrorPlane* plane)
     : mix_(mixtures), channels_(channels), nx_(nx), ny_(ny), plane_(plane), e_(channels.count(), 0.f) {
   // The weights are the ones a voxel would compute from its neighbours,
   // in the same float operations, so tables and direct sums agree exactly.
@@ -96,17 +96,57 @@ void LayerDiffuser::scan(int y0, int y1) {
   float* debt = debt_;
   if constexpr (kDense > 0) debt = std::copy_n(debt_, kDense, local) - kDense;
   for (int y = y0; y < y1; ++y) {
-    std::uint8_t* row = out_ + std::size_t(y) * nx_;
+    if (kVolume) upSent_[y % 3] = false;
     if ((y + layer_) & 1)
-      for (int x = nx_ - 1; x >= 0; --x) row[x] = visit<kVolume, -1, kDense>(x, y, debt);
+      scanRow<kVolume, -1, kDense>(y, debt);
     else
-      for (int x = 0; x < nx_; ++x) row[x] = visit<kVolume, 1, kDense>(x, y, debt);
+      scanRow<kVolume, 1, kDense>(y, debt);
     // Every cell of the row was visited, hence cleared: the buffers of
     // this row serve the row after next.
     std::swap(cur_, next_);
     if (kVolume) sendUp(y);
   }
   if constexpr (kDense > 0) std::copy_n(local, kDense, debt_);
+}
+
+template <bool kVolume, int kDir, int kDense>
+void LayerDiffuser::scanRow(int y, float* debt) {
+  std::uint8_t* row = out_ + std::size_t(y) * nx_;
+  const std::size_t first = base_ + std::size_t(y) * nx_;
+  const int end = kDir > 0 ? nx_ : -1;
+  for (int x = kDir > 0 ? 0 : nx_ - 1; x != end;) {
+    if (kDense == 0 || mix_.size(first + x) > 0) {
+      row[x] = visit<kVolume, kDir, kDense>(x, y, debt);
+      x += kDir;
+      continue;
+    }
+    // A run of void (a dense print: whole rows and spans outside objects).
+    int stop = x;
+    if constexpr (kDir > 0)
+      stop = int(mix_.nextSolid(first + x, first + nx_) - first);
+    else
+      while (stop != end && mix_.size(first + stop) == 0) --stop;
+    const int lo = kDir > 0 ? x : stop + 1, hi = kDir > 0 ? stop : x + 1;
+    std::fill(row + lo, row + hi, std::uint8_t(0));
+    skipVoid<kVolume, kDir, kDense>(y, lo, hi, debt);
+    x = stop;
+  }
+}
+
+template <bool kVolume, int kDir, int kDense>
+void LayerDiffuser::skipVoid(int y, int lo, int hi, float* debt) {
+  // What visit() does for each void voxel: in-layer error never reaches a
+  // void cell (neighbours send only to solid ones), the error from below
+  // goes to the debt in scan order, and nothing is sent up.
+  if (!kVolume) return;
+  up_[y % 3].clear(std::size_t(lo) + 1, std::size_t(hi) + 1);
+  if (plane_->zeroRows[y]) return;
+  const std::size_t row = std::size_t(y) * nx_;
+  for (int x = kDir > 0 ? lo : hi - 1; x != (kDir > 0 ? hi : lo - 1); x += kDir) {
+    float e[kDense > 0 ? kDense : 1] = {};
+    plane_->cells.readDense<kDense>(row + x, e);
+    for (int c = 0; c < kDense; ++c) debt[c] += e[c];
+  }
 }
 
 template <bool kVolume, int kDir, int kDense>
@@ -137,7 +177,7 @@ template <bool kVolume, int kDir, int kDense>
     // stall on store forwarding).
     float e[kDense] = {};
     cur_.drainDense<kDense>(x, e);
-    if (kVolume) plane_->readDense<kDense>(cell, e);  // rewritten once this layer's rows around it are done
+    if (kVolume) plane_->cells.readDense<kDense>(cell, e);  // rewritten once this layer's rows around it are done
     if (n == 0) {  // void: sends nothing up
       for (int c = 0; c < kDense; ++c) debt[c] += e[c];
       if (kVolume) up_[y % 3].clear(x + 1);
@@ -165,7 +205,7 @@ template <bool kVolume, int kDir, int kDense>
   } else {
     float* e = e_.data();
     ChannelMask arrived = cur_.drainInto(x, e);
-    if (kVolume) arrived |= plane_->drainInto(cell, e);
+    if (kVolume) arrived |= plane_->cells.drainInto(cell, e);
     for (ChannelMask b = arrived & ~own; b; b &= b - 1) {
       const int c = std::countr_zero(b);
       debt[c] += e[c];
@@ -238,16 +278,27 @@ template <bool kVolume, int kDir, int kDense>
     up_[y % 3].assignDense<kDense>(x + 1, e, scale);
   else
     up_[y % 3].assign(x + 1, own, list, e, n, scale);
+  upSent_[y % 3] = true;
 }
 
 void LayerDiffuser::sendUp(int y) {
   // Rows y-2..y are in the buffers; rows outside the layer send nothing.
-  auto sent = [&](int row) -> const ErrorCells& { return row < 0 || row >= ny_ ? zero_ : up_[row % 3]; };
+  auto inside = [&](int row) { return row >= 0 && row < ny_; };
+  auto sent = [&](int row) -> const ErrorCells& { return inside(row) ? up_[row % 3] : zero_; };
+  auto anySent = [&](int row) { return inside(row) && upSent_[row % 3]; };
   const std::size_t nx = nx_;
   // This layer has read plane row y-1 (and, after its last row, row y):
   // it now takes what this layer sends up.
-  if (y >= 1) plane_->setBinomial((y - 1) * nx, nx, sent(y - 2), sent(y - 1), sent(y), 1);
-  if (y == ny_ - 1) plane_->setBinomial(y * nx, nx, sent(y - 1), sent(y), sent(y + 1), 1);
+  auto write = [&](int row) {
+    const bool zero = !anySent(row - 1) && !anySent(row) && !anySent(row + 1);
+    if (zero)
+      plane_->cells.clear(row * nx, (row + 1) * nx);
+    else
+      plane_->cells.setBinomial(row * nx, nx, sent(row - 1), sent(row), sent(row + 1), 1);
+    plane_->zeroRows[row] = zero;
+  };
+  if (y >= 1) write(y - 1);
+  if (y == ny_ - 1) write(y);
 }
 
 }  // namespace openfab::dither

@@ -19,6 +19,19 @@
 
 namespace openfab::dither {
 
+// What one layer sends up to the next (Volume mode): a cell per (x, y) of
+// the layer, and per row whether all its cells are zero, so that rows
+// under void cost nothing to read or write.
+struct ErrorPlane {
+  ErrorCells cells;
+  std::vector<std::uint8_t> zeroRows;
+  void reset(int nx, int ny, int channels) {
+    cells.reset(std::size_t(nx) * ny, channels);
+    zeroRows.assign(ny, 1);
+  }
+  std::size_t heldBytes() const { return cells.heldBytes() + zeroRows.capacity(); }
+};
+
 class LayerDiffuser {
  public:
   // In-layer: this row, next row; Volume: also what the last three rows
@@ -27,10 +40,10 @@ class LayerDiffuser {
 
   // `plane` null: Layer mode (Floyd-Steinberg in the layer only). Otherwise
   // Volume mode: `plane` holds, per cell of the layer, the error sent up
-  // from the layer below; each cell is overwritten right after it is read
-  // with the error this layer sends up.
+  // from the layer below; a row is overwritten with what this layer sends
+  // up once this layer has read it and finished the row after it.
   LayerDiffuser(const engine::MixtureGrid& mixtures, const MaterialChannels& channels, int nx, int ny,
-                ErrorCells* plane);
+                ErrorPlane* plane);
 
   // Starts the layer whose voxels begin at `base` in the grid. `debt` (one
   // float per channel) holds error that found no voxel able to take it; it
@@ -48,6 +61,11 @@ class LayerDiffuser {
   template <bool kVolume, int kDense>
   void scan(int y0, int y1);
   template <bool kVolume, int kDir, int kDense>
+  void scanRow(int y, float* debt);
+  // Dense: the void voxels [lo, hi) of row y at once.
+  template <bool kVolume, int kDir, int kDense>
+  void skipVoid(int y, int lo, int hi, float* debt);
+  template <bool kVolume, int kDir, int kDense>
   engine::MaterialSlot visit(int x, int y, float* debt);
   template <bool kVolume, int kDir, int kDense>
   void spread(int x, int y, ChannelMask own, const int* list, const float* sent, int n, float* debt);
@@ -59,7 +77,7 @@ class LayerDiffuser {
   const engine::MixtureGrid& mix_;
   const MaterialChannels& channels_;
   int nx_, ny_;
-  ErrorCells* plane_;
+  ErrorPlane* plane_;
   // In-layer taps (ahead, behind-below, below, ahead-below), by the mask of
   // which of them are non-void.
   float layerWeight_[16][4];
@@ -68,8 +86,10 @@ class LayerDiffuser {
   float upScale_[2][4][4];
   ErrorCells cur_, next_;
   // Volume: what row y sends up, in up_[y % 3], one cell of padding either
-  // side; zero_ stands for the rows outside the layer.
+  // side, and whether any voxel of it sent anything; zero_ stands for the
+  // rows outside the layer.
   ErrorCells up_[3], zero_;
+  bool upSent_[3] = {};
   std::vector<float> e_;  // sparse: corrected error of the voxel being visited; zero between voxels
   std::size_t base_ = 0;
   int layer_ = 0;

@@ -19,10 +19,21 @@ bool MaterialChannels::addFrom(const engine::MixtureGrid& mixtures) {
   using Firsts = std::array<std::uint64_t, engine::kMaxMaterialsPerWorld + 1>;
   const std::size_t n = mixtures.voxelCount();
   std::vector<Firsts> firsts((n + kChunk - 1) / kChunk);
+  std::uint64_t seen = 0;  // bit s - 1 for slot s
+  for (const engine::MaterialSlot s : slots_) seen |= std::uint64_t(1) << (s - 1);
   tbb::parallel_for(std::size_t(0), firsts.size(), [&](std::size_t k) {
     Firsts& first = firsts[k];
     first.fill(kNone);
-    for (std::size_t v = k * kChunk; v < std::min(n, (k + 1) * kChunk); ++v) {
+    const std::size_t end = std::min(n, (k + 1) * kChunk);
+    // Nearly always every slot of a chunk is known: a branch-free pass
+    // finds out, and only a chunk with a new slot is searched in order.
+    std::uint64_t present = 0;
+    for (std::size_t v = mixtures.nextSolid(k * kChunk, end); v < end; v = mixtures.nextSolid(v + 1, end)) {
+      const auto materials = mixtures.materials(v);
+      for (const engine::MaterialSlot s : materials) present |= std::uint64_t(1) << ((s - 1) & 63);
+    }
+    if (!(present & ~seen)) return;
+    for (std::size_t v = k * kChunk; v < end; ++v) {
       const auto materials = mixtures.materials(v);
       for (std::size_t i = 0; i < materials.size(); ++i) {
         const engine::MaterialSlot s = materials[i];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
 
 namespace openfab::engine {
 
@@ -43,6 +44,20 @@ void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, st
   }
   if (n > 0) units[largest] = static_cast<std::uint16_t>(left);
   count_[v] = static_cast<std::uint8_t>(n);
+}
+
+std::size_t MixtureGrid::nextSolid(std::size_t v, std::size_t end) const {
+  const std::uint8_t* count = count_.data();
+  for (; v < end && v % 8 != 0; ++v)
+    if (count[v]) return v;
+  for (; v + 8 <= end; v += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, count + v, sizeof word);
+    if (word) break;
+  }
+  for (; v < end; ++v)
+    if (count[v]) return v;
+  return end;
 }
 
 void MixtureGrid::copy(std::size_t to, const MixtureGrid& from, std::size_t v) {

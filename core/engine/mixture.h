@@ -60,6 +60,9 @@ class MixtureGrid {
   void clear(std::size_t begin, std::size_t end);
   // Number of (material, quantity) entries stored for voxel v.
   int size(std::size_t v) const { return count_[v]; }
+  // The first voxel in [v, end) that is not void, or end. Skips void a
+  // word at a time: scans over a print's empty space cost next to nothing.
+  std::size_t nextSolid(std::size_t v, std::size_t end) const;
   std::span<const MaterialSlot> materials(std::size_t v) const {
     return {slots_.data() + v * capacity_, count_[v]};
   }
