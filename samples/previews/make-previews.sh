@@ -9,7 +9,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 # sample:slice (1-based), chosen to show what the fablet does.
 for entry in default:150 armadillo-shell:320 holes-armadillo:350 foam-bunny:300 foam-toy:350 \
-             marble-bunny:250 marble-table:94 magic-postcard:29 anisotropic-rods:200 graded-bar:10 \
+             marble-bunny:250 marble-table:600 magic-postcard:29 anisotropic-rods:200 graded-bar:10 \
              insect-in-amber:110 spiky-armadillo:400 microlens-array:25 tweezers:8 \
              graded-bar-tiles:2; do
   name="${entry%%:*}"
