@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <numeric>
 
 #include <tbb/parallel_for.h>
@@ -128,14 +129,24 @@ std::vector<PlacedObject> placeObjects(const world::FabWorld& world, const voxel
     }
   }
   std::vector<PlacedObject> placed(parts.size());
-  // Stages are made first and serially: factories may compile or load
-  // resources, and a stage's surface phase decides how its part is placed.
-  for (std::size_t k = 0; k < parts.size(); ++k) {
+  // Stages are made first, since a stage's surface phase decides how its
+  // part is placed. Factories are thread-safe and may compile fablets and
+  // build their kernels, so the parts' stages are made in parallel (two
+  // fablets compile at once); if several fail, the first part's error is
+  // the one reported, as a serial loop would.
+  std::vector<std::exception_ptr> failed(parts.size());
+  tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t k) {
     placed[k].name = parts[k].name;
     placed[k].objectIndex = parts[k].object;
     placed[k].priority = world.objects[parts[k].object].priority;
-    placed[k].stage = stages(world, world.objects[parts[k].object], parts[k].material);
-  }
+    try {
+      placed[k].stage = stages(world, world.objects[parts[k].object], parts[k].material);
+    } catch (...) {
+      failed[k] = std::current_exception();
+    }
+  }, tbb::simple_partitioner());
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
   tbb::parallel_for(std::size_t(0), parts.size(), [&](std::size_t k) {
     if (!displaces(placed[k])) placePart(world, frame, parts[k].triangles, placed[k]);
   });

@@ -42,7 +42,8 @@ struct PlacedObject {
 
 // Makes the volume stage of one part of an object; `materialId` is the
 // part's constant material when it has one. The default factory handles
-// constant materials; the fablet runtime supplies its own.
+// constant materials; the fablet runtime supplies its own. placeObjects
+// calls it from several threads at once, for different parts.
 using StageFactory =
     std::function<std::unique_ptr<VolumeStage>(const world::FabWorld&, const world::Object&, std::optional<int> materialId)>;
 std::unique_ptr<VolumeStage> makeConstantStage(const world::FabWorld&, const world::Object&, std::optional<int> materialId);

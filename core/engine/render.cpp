@@ -214,6 +214,12 @@ class PrintSession::Impl {
       for (int z = 0; z < height; ++z)
         slices[z] = {layer + z, std::span<const std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels)};
       sink.consume(slices);
+      // The report reads the slab after the slices went out: it is not
+      // needed to print them. Support filled only void voxels, which it
+      // skips, so it sees the dithered materials.
+      if (options_.qualityReport)
+        quality_.addSlab(mixtures_, {slab_.columns, slab_.rows, height, layer},
+                         std::span<const std::uint8_t>(slots_.data(), layerVoxels * height));
 
       done += height;
       layer += height;
@@ -333,7 +339,6 @@ class PrintSession::Impl {
     const dither::SlabShape shape{slab_.columns, slab_.rows, slab_.layers, slab_.firstLayer};
     const std::span<std::uint8_t> slots(slots_.data(), layerVoxels * slab_.layers);
     ditherer_->ditherSlab(mixtures_, shape, slots);
-    if (options_.qualityReport) quality_.addSlab(mixtures_, shape, slots);
     if (support_)
       tbb::parallel_for(0, slab_.layers, [&](int z) {
         support_->fillLayer(slab_.firstLayer + z, std::span<std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels),

@@ -9,7 +9,7 @@ namespace openfab::support {
 namespace {
 
 using i64 = std::int64_t;
-__extension__ typedef __int128 i128;
+using i128 = voxel::Int128;
 
 // A triangle snapped to the lattice, oriented counter-clockwise in (x, y).
 struct TopTriangle {
@@ -19,10 +19,6 @@ struct TopTriangle {
 inline i64 edge(i64 ax, i64 ay, i64 bx, i64 by, i64 px, i64 py) { return (bx - ax) * (py - ay) - (by - ay) * (px - ax); }
 inline bool topLeft(i64 ax, i64 ay, i64 bx, i64 by) { return by < ay || (by == ay && bx < ax); }
 inline bool covers(i64 e, bool tl) { return e > 0 || (e == 0 && tl); }
-inline i128 floorDiv(i128 a, i128 d) {
-  i128 q = a / d;
-  return (a % d != 0 && a < 0) ? q - 1 : q;
-}
 
 std::vector<TopTriangle> snapTriangles(std::span<const std::array<glm::dvec3, 3>> in, const voxel::VoxelFrame& frame) {
   std::vector<TopTriangle> out;
@@ -100,7 +96,7 @@ void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
           // it, minus one (the same voxel-centre rule as voxelization).
           const i128 W = i128(w0) + w1 + w2;
           const i128 N = i128(w0) * t.z[0] + i128(w1) * t.z[1] + i128(w2) * t.z[2];
-          const i128 first = -floorDiv(-(N - voxel::kHalfVoxel * W), voxel::kSubdivisions * W);
+          const i64 first = voxel::firstCentreAtOrAbove(N, W);
           std::int32_t& top = tops[col - window_.colLo];
           top = std::max<std::int32_t>(top, static_cast<std::int32_t>(first - 1));
         }

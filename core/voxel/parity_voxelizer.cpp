@@ -7,7 +7,7 @@ namespace openfab::voxel {
 namespace {
 
 using i64 = std::int64_t;
-__extension__ typedef __int128 i128;
+using i128 = Int128;
 
 // Edge function of edge a->b at p in the (y, z) plane: positive when p is
 // to the left, i.e. inside a counter-clockwise triangle.
@@ -19,11 +19,6 @@ inline i64 edge(i64 ay, i64 az, i64 by, i64 bz, i64 py, i64 pz) { return (by - a
 inline bool topLeft(i64 ay, i64 az, i64 by, i64 bz) { return bz < az || (bz == az && by < ay); }
 
 inline bool covers(i64 e, bool isTopLeft) { return e > 0 || (e == 0 && isTopLeft); }
-
-inline i128 floorDiv(i128 a, i128 d) {  // d > 0
-  i128 q = a / d;
-  return (a % d != 0 && a < 0) ? q - 1 : q;
-}
 
 // The y interval (fixed point) where the plane z = zc cuts the triangle,
 // padded by a voxel so that the exact test below decides the ends.
@@ -66,7 +61,7 @@ void crossTriangle(const FixedTriangle& t, const LayerWindow& window, i64 zc, st
     // centre (c*256 + 128) is at or beyond it is ceil((N - 128 W) / 256 W).
     const i128 W = i128(w0) + w1 + w2;
     const i128 N = i128(w0) * t.x[0] + i128(w1) * t.x[1] + i128(w2) * t.x[2];
-    const i128 column = -floorDiv(-(N - kHalfVoxel * W), kSubdivisions * W);
+    const i64 column = firstCentreAtOrAbove(N, W);
     out.push_back({static_cast<std::int32_t>(row), static_cast<std::int32_t>(column)});
   }
 }

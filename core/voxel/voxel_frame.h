@@ -37,6 +37,22 @@ inline std::int64_t firstCentreAtOrAbove(std::int64_t fixed) {
   const std::int64_t a = fixed - kHalfVoxel;
   return a >= 0 ? (a + kSubdivisions - 1) / kSubdivisions : -((-a) / kSubdivisions);
 }
+// Exact products of fixed-point coordinates (edge functions times
+// coordinates) need 128 bits.
+__extension__ typedef __int128 Int128;
+
+// Smallest voxel index whose centre is >= the exact rational coordinate
+// num / den (fixed point, den > 0): ceil((num / den - kHalfVoxel) /
+// kSubdivisions). A double quotient estimates it and exact 128-bit
+// products correct it: a 128-bit division costs ~100 cycles, and this runs
+// for every voxel column under a triangle.
+inline std::int64_t firstCentreAtOrAbove(Int128 num, Int128 den) {
+  const Int128 a = num - kHalfVoxel * den, b = kSubdivisions * den;
+  auto q = static_cast<std::int64_t>(std::ceil(double(a) / double(b)));
+  while (Int128(q) * b < a) ++q;
+  while (Int128(q - 1) * b >= a) --q;
+  return q;
+}
 // Largest voxel index whose centre is <= a fixed-point coordinate.
 inline std::int64_t lastCentreAtOrBelow(std::int64_t fixed) {
   const std::int64_t a = fixed - kHalfVoxel;

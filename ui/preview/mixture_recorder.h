@@ -5,6 +5,7 @@
 // copies those of the previewed layer. The engine calls stages one at a
 // time from its own thread, so no locking is needed. The stages live as
 // long as the preview session; each slice names its layer with record().
+#include <atomic>
 #include <memory>
 
 #include "core/engine/placed_object.h"
@@ -32,7 +33,7 @@ class MixtureRecorder {
 
  private:
   int layer_ = -1;
-  int capacity_ = 1;
+  std::atomic<int> capacity_ = 1;  // stages may be made on several threads
   engine::MixtureGrid layerMixtures_;
   std::int32_t columns_ = 0;
 };
