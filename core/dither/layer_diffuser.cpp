@@ -70,16 +70,16 @@ void LayerDiffuser::begin(std::size_t base, int globalLayer, float* debt, std::u
 
 void LayerDiffuser::rows(int y0, int y1) {
   switch (channels_.count()) {
-    case 1: return scanDense<1>(y0, y1);
-    case 2: return scanDense<2>(y0, y1);
-    case 3: return scanDense<3>(y0, y1);
-    case 4: return scanDense<4>(y0, y1);
-    default: return scanDense<0>(y0, y1);
+    case 1: return scanChannels<1>(y0, y1);
+    case 2: return scanChannels<2>(y0, y1);
+    case 3: return scanChannels<3>(y0, y1);
+    case 4: return scanChannels<4>(y0, y1);
+    default: return scanChannels<0>(y0, y1);
   }
 }
 
 template <int kDense>
-void LayerDiffuser::scanDense(int y0, int y1) {
+void LayerDiffuser::scanChannels(int y0, int y1) {
   static_assert(kDense <= ErrorCells::kMaxDenseChannels);
   if (plane_)
     scan<true, kDense>(y0, y1);
@@ -94,7 +94,10 @@ void LayerDiffuser::scan(int y0, int y1) {
   // into a cell, which might alias it.
   float local[kDense > 0 ? kDense : 1];
   float* debt = debt_;
-  if constexpr (kDense > 0) debt = std::copy_n(debt_, kDense, local) - kDense;
+  if constexpr (kDense > 0) {
+    std::copy_n(debt_, kDense, local);
+    debt = local;
+  }
   for (int y = y0; y < y1; ++y) {
     if (kVolume) upSent_[y % 3] = false;
     if ((y + layer_) & 1)

@@ -57,7 +57,7 @@ class LayerDiffuser {
   // per-voxel branches on them cost ~15 % of the scan. kDense is the
   // channel count of a dense print (ErrorCells), 0 for a sparse one.
   template <int kDense>
-  void scanDense(int y0, int y1);
+  void scanChannels(int y0, int y1);
   template <bool kVolume, int kDense>
   void scan(int y0, int y1);
   template <bool kVolume, int kDir, int kDense>
