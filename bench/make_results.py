@@ -97,9 +97,10 @@ dither = load("dither.json")
 if dither:
     lines += ["## Dithering", "", "See `bench/results/dither.json` and docs/dithering.md "
               "(per method, slab and thread count, before and after).", ""]
-    tiles = dither.get("tile_dithering")
-    if tiles:
-        run = tiles["run"]
+    # The latest full run of every method (each entry notes what changed).
+    latest = dither.get("dense_gather") or dither.get("tile_dithering")
+    if latest:
+        run = latest["run"]
         lines += [f"Graded slab {run['slab']['nx']} x {run['slab']['ny']} x {run['slab']['layers']}, "
                   f"{run['threads']} threads (same run):", "",
                   "| method | Mvoxel/s | 1 thread | ditherer MB |", "|---|---|---|---|"]
