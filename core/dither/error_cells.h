@@ -88,7 +88,8 @@ class ErrorCells {
   // Cells [to, to + n) become the 3x3 binomial sums (1 2 1 by 1 2 1, not
   // normalised) of rows `lower`, `middle`, `upper` around their cells
   // [from, from + n): the gather form of every cell of those rows sending
-  // to its 3x3 neighbours. The rows need a cell either side (from >= 1, from + n < their size).
+  // to its 3x3 neighbours. The rows need a cell either side: from >= 1 and
+  // from + n < their size.
   void setBinomial(std::size_t to, std::size_t n, const ErrorCells& lower, const ErrorCells& middle,
                    const ErrorCells& upper, std::size_t from);
 

@@ -25,8 +25,9 @@ bool MaterialChannels::addFrom(const engine::MixtureGrid& mixtures) {
     Firsts& first = firsts[k];
     first.fill(kNone);
     const std::size_t end = std::min(n, (k + 1) * kChunk);
-    // Nearly always every slot of a chunk is known: a branch-free pass
-    // finds out, and only a chunk with a new slot is searched in order.
+    // Nearly always every slot of a chunk is known: a quick pass over its
+    // solid voxels finds out, and only a chunk with a new slot is searched
+    // in order.
     std::uint64_t present = 0;
     for (std::size_t v = mixtures.nextSolid(k * kChunk, end); v < end; v = mixtures.nextSolid(v + 1, end)) {
       const auto materials = mixtures.materials(v);
