@@ -178,14 +178,10 @@ template <bool kVolume, int kDir, int kDense>
     // Every index into the locals is a constant, so they stay in
     // registers (a store by a computed index and a wider load after it
     // stall on store forwarding).
+    // Void voxels never get here: scanRow hands them to skipVoid.
     float e[kDense] = {};
     cur_.drainDense<kDense>(x, e);
     if (kVolume) plane_->cells.readDense<kDense>(cell, e);  // rewritten once this layer's rows around it are done
-    if (n == 0) {  // void: sends nothing up
-      for (int c = 0; c < kDense; ++c) debt[c] += e[c];
-      if (kVolume) up_[y % 3].clear(x + 1);
-      return 0;
-    }
     float q[kDense] = {};
     for (int i = 0; i < n; ++i) {
       const int ch = channels_.channelOf(materials[i]);
