@@ -25,7 +25,7 @@ constexpr std::size_t kWorkingSetBytes = std::size_t(256) << 20;
 // An object of the working set, with its sweep over the z-sorted triangles.
 struct ActiveObject {
   PlacedObject* object;
-  int ownerId;                          // 1-based, in priority order
+  int ownerId;                          // 1-based, in priority order (the voxelizer claims in this order)
   std::size_t nextTriangle = 0;         // first triangle not yet swept in
   std::vector<std::uint32_t> triangles; // those that can cut this slab
   // A displaced surface makes the micro triangles of a band itself, in
@@ -48,14 +48,10 @@ struct ActiveObject {
 
 // Per-thread scratch for voxelizing one layer.
 struct LayerScratch {
-  std::vector<std::uint16_t> owner;  // one layer of owner ids
   std::vector<voxel::Crossing> crossings;
   std::vector<voxel::Run> runs;
   std::int64_t openRows = 0;
 };
-
-// Owner bytes per voxel of the per-thread layer scratch.
-constexpr std::size_t kOwnerBytes = sizeof(std::uint16_t);
 
 }  // namespace
 
@@ -145,9 +141,7 @@ class PrintSession::Impl {
     const std::size_t ditherFixed = ditherer_->bytesFor({slab_.columns, slab_.rows, 0, 0});
     const std::size_t ditherPerLayer = ditherer_->bytesFor({slab_.columns, slab_.rows, 1, 0}) - ditherFixed;
     const std::size_t bytesPerLayer = layerVoxels * (MixtureGrid::bytesPerVoxel(capacity_) + 1) + ditherPerLayer;
-    // Per-thread layer scratch is outside the slab but inside the budget.
-    const std::size_t scratch = std::size_t(threads) * layerVoxels * kOwnerBytes + ditherFixed;
-    plan_ = planSlabs(options_.memoryBudgetBytes, scratch, bytesPerLayer, last - first + 1, threads);
+    plan_ = planSlabs(options_.memoryBudgetBytes, ditherFixed, bytesPerLayer, last - first + 1, threads);
     layerMultiple_ = ditherer_->layerMultiple();
 
     output::PrintInfo info;
@@ -174,7 +168,7 @@ class PrintSession::Impl {
       MemoryLedger& ledger;
       std::size_t bytes;
       ~Held() { ledger.release(bytes); }
-    } held{ledger_, plan_.bytesPerLayer * maxSlab + scratch};
+    } held{ledger_, plan_.bytesPerLayer * maxSlab + ditherFixed};
     ledger_.add(held.bytes);
 
     output::RenderStats stats;
@@ -349,7 +343,11 @@ class PrintSession::Impl {
   void voxelizeLayer(const std::vector<ActiveObject>& working, int z, LayerScratch& s,
                      std::vector<std::vector<VoxelSpan>>& out) {
     const std::size_t layerVoxels = std::size_t(slab_.columns) * slab_.rows;
-    s.owner.assign(layerVoxels, 0);
+    // Which voxels an object has claimed: the layer's output slots, free
+    // until the ditherer writes every one of them, serve as the flags (a
+    // layer-sized buffer per thread less).
+    std::uint8_t* claimed = slots_.data() + std::size_t(z) * layerVoxels;
+    std::fill(claimed, claimed + layerVoxels, std::uint8_t(0));
     const voxel::LayerWindow window{slab_.firstLayer + z, slab_.originRow, slab_.originRow + slab_.rows,
                                     slab_.originColumn, slab_.originColumn + slab_.columns};
     for (std::size_t k = 0; k < working.size(); ++k) {
@@ -368,13 +366,13 @@ class PrintSession::Impl {
       // Priority: claim only voxels no earlier (higher-priority) object owns.
       for (const voxel::Run& r : s.runs) {
         const std::int32_t row = r.row - slab_.originRow;
-        std::uint16_t* owner = s.owner.data() + std::size_t(row) * slab_.columns;
+        std::uint8_t* taken = claimed + std::size_t(row) * slab_.columns;
         std::int32_t x = r.x0 - slab_.originColumn;
         const std::int32_t end = r.x1 - slab_.originColumn;
         while (x < end) {
-          while (x < end && owner[x] != 0) ++x;
+          while (x < end && taken[x]) ++x;
           const std::int32_t begin = x;
-          while (x < end && owner[x] == 0) owner[x++] = static_cast<std::uint16_t>(a.ownerId);
+          while (x < end && !taken[x]) taken[x++] = 1;
           if (x > begin) out[k].push_back({z, row, begin, x});
         }
       }
