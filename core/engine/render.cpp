@@ -25,7 +25,7 @@ constexpr std::size_t kWorkingSetBytes = std::size_t(256) << 20;
 // An object of the working set, with its sweep over the z-sorted triangles.
 struct ActiveObject {
   PlacedObject* object;
-  int ownerId;                          // 1-based, in priority order (the voxelizer claims in this order)
+  int rank;                             // place in priority order: the voxelizer claims voxels in this order
   std::size_t nextTriangle = 0;         // first triangle not yet swept in
   std::vector<std::uint32_t> triangles; // those that can cut this slab
   // A displaced surface makes the micro triangles of a band itself, in
@@ -193,10 +193,10 @@ class PrintSession::Impl {
       // Working set: bring in objects the slab reaches, drop finished ones.
       while (nextQueued < queue.size() && objects_[queue[nextQueued]].bounds.layerLo <= slabLast) {
         const std::size_t k = queue[nextQueued++];
-        working.push_back({&objects_[k], static_cast<int>(k) + 1, 0, {}});
+        working.push_back({&objects_[k], static_cast<int>(k), 0, {}});
       }
       std::erase_if(working, [&](const ActiveObject& a) { return a.object->bounds.layerHi <= layer; });
-      std::sort(working.begin(), working.end(), [](const auto& a, const auto& b) { return a.ownerId < b.ownerId; });
+      std::sort(working.begin(), working.end(), [](const auto& a, const auto& b) { return a.rank < b.rank; });
       for (auto& a : working)
         if (!a.object->displaced) a.sweep(layer, slabLast);
 

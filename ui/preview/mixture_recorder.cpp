@@ -30,7 +30,9 @@ engine::StageFactory MixtureRecorder::wrap(engine::StageFactory inner) {
   return [this, inner = std::move(inner)](const world::FabWorld& world, const world::Object& object,
                                           std::optional<int> materialId) -> std::unique_ptr<engine::VolumeStage> {
     auto stage = inner(world, object, materialId);
-    for (int c = capacity_; c < stage->maxMaterials() && !capacity_.compare_exchange_weak(c, stage->maxMaterials());) {
+    const int wanted = stage->maxMaterials();
+    int held = capacity_.load();
+    while (held < wanted && !capacity_.compare_exchange_weak(held, wanted)) {
     }
     return std::make_unique<RecordingStage>(std::move(stage), *this);
   };
