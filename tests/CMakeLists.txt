@@ -33,3 +33,4 @@ add_subdirectory(openfl)
 add_subdirectory(fablet)
 add_subdirectory(ui)          # Studio GUI tests (QTest under Xvfb), when the Studio is built
 add_subdirectory(tiles)
+add_subdirectory(output)

@@ -5,8 +5,10 @@
 // bench/run-suite.sh writes their JSON to bench/results/stages.json.
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <functional>
 #include <numeric>
+#include <random>
 
 #include "bench/armadillo_world.h"
 #include "core/dither/ditherer.h"
@@ -16,6 +18,7 @@
 #include "core/fablet/nearest_cells.h"
 #include "core/fablet/nearest_surface.h"
 #include "core/output/png_encode.h"
+#include "core/output/slot_png.h"
 #include "core/voxel/parity_voxelizer.h"
 
 namespace {
@@ -166,22 +169,54 @@ void FloydSteinbergLayer(benchmark::State& state) {
 }
 BENCHMARK(FloydSteinbergLayer)->Unit(benchmark::kMillisecond);
 
-// One 3600 x 3600 slice (12 inches at 300 DPI) of disc-shaped runs to PNG.
+// One 3600 x 3600 slice (12 inches at 300 DPI): a disc of one material
+// (range 0), or of two materials dithered at random half and half (1).
+std::vector<std::uint8_t> discSlots(int n, bool dithered) {
+  std::vector<std::uint8_t> slots(std::size_t(n) * n, 0);
+  std::mt19937 rng(3);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int dx = x - n / 2, dy = y - n / 2;
+      if (dx * dx + dy * dy < n * n / 5) slots[std::size_t(y) * n + x] = dithered ? 1 + (rng() & 1) : 1;
+    }
+  return slots;
+}
+const std::vector<std::array<std::uint8_t, 3>> kDiscPalette = {{0, 0, 0}, {240, 240, 240}, {200, 30, 30}};
+
+// The slice writer: runs of slots straight to deflate.
 void EncodeSlicePng(benchmark::State& state) {
   const int n = 3600;
+  const auto slots = discSlots(n, state.range(0) != 0);
+  std::size_t bytes = 0;
   for (auto _ : state) {
-    const auto png = output::encodePng({n, n, 3, 8, 1}, [&](int row, std::uint8_t* out) {
-      for (int x = 0; x < n; ++x) {
-        const int dx = x - n / 2, dy = row - n / 2;
-        const std::uint8_t v = dx * dx + dy * dy < n * n / 5 ? 240 : 0;
-        out[3 * x] = out[3 * x + 1] = out[3 * x + 2] = v;
-      }
-    });
+    std::vector<std::int64_t> counts(kDiscPalette.size(), 0);
+    const auto png = output::encodeSlotPng({n, n, slots}, kDiscPalette, counts);
+    bytes = png.size();
     benchmark::DoNotOptimize(png.data());
   }
+  state.counters["png_bytes"] = double(bytes);
   state.SetItemsProcessed(state.iterations() * std::int64_t(n) * n);
 }
-BENCHMARK(EncodeSlicePng)->Unit(benchmark::kMillisecond);
+BENCHMARK(EncodeSlicePng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The same slices through libpng and zlib (Z_RLE, level 1), the writer of
+// masks and height maps and, before the run encoder, of slices.
+void EncodeSlicePngWithLibpng(benchmark::State& state) {
+  const int n = 3600;
+  const auto slots = discSlots(n, state.range(0) != 0);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const auto png = output::encodePng({n, n, 3, 8, 1}, [&](int row, std::uint8_t* out) {
+      for (int x = 0; x < n; ++x)
+        for (int c = 0; c < 3; ++c) out[3 * x + c] = kDiscPalette[slots[std::size_t(row) * n + x]][c];
+    });
+    bytes = png.size();
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.counters["png_bytes"] = double(bytes);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(n) * n);
+}
+BENCHMARK(EncodeSlicePngWithLibpng)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,7 +1,6 @@
 #include "core/output/png_stack_sink.h"
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <fstream>
 #include <regex>
@@ -14,6 +13,7 @@
 #include "core/common/checksum.h"
 #include "core/common/error.h"
 #include "core/output/render_stats_json.h"
+#include "core/output/slot_png.h"
 
 namespace openfab::output {
 namespace {
@@ -141,22 +141,7 @@ void PngStackSink::consume(std::span<const Slice> slices) {
     Done& d = results[i];
     d.layer = s.layer;
     d.counts.assign(slots, 0);
-    PngFormat format{info_.width, info_.height, 3, 8, options_.compression};
-    // Four histograms, one per voxel modulo 4: runs of one slot would
-    // otherwise chain every increment on the one before through memory.
-    std::vector<std::array<std::int64_t, 4>> counts(slots, std::array<std::int64_t, 4>{});
-    const auto bytes = encodePng(format, [&](int row, std::uint8_t* out) {
-      const std::uint8_t* in = s.slots.data() + std::size_t(row) * info_.width;
-      for (int x = 0; x < info_.width; ++x) {
-        const std::uint8_t slot = in[x] < slots ? in[x] : 0;
-        ++counts[slot][x & 3];
-        const auto& c = palette_[slot];
-        out[3 * x] = c[0];
-        out[3 * x + 1] = c[1];
-        out[3 * x + 2] = c[2];
-      }
-    });
-    for (std::size_t k = 0; k < slots; ++k) d.counts[k] = counts[k][0] + counts[k][1] + counts[k][2] + counts[k][3];
+    const auto bytes = encodeSlotPng({info_.width, info_.height, s.slots}, palette_, d.counts);
     d.crc = crc32Hex(crc32Of(bytes));
     writeFileAtomically(sliceFile(s.layer), bytes, Durable::no);
   }, tbb::simple_partitioner());

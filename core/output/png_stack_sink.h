@@ -19,7 +19,7 @@ namespace openfab::output {
 struct PngStackOptions {
   std::filesystem::path directory;
   int digits = 5;          // <stem>_00001.png
-  int compression = 1;     // zlib level
+  int compression = 1;     // zlib level of the support map (slices: slot_png.h)
   bool resume = false;
   // Identifies the render configuration; a journal written under another
   // key is not resumed from.
