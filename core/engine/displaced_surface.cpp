@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 #include <unordered_set>
 
 #include <glm/geometric.hpp>
@@ -78,19 +79,37 @@ void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patche
   });
 }
 
-const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int first, int last) {
+void DisplacedSurface::addPending(const tessellate::Patch& patch, int depth) {
+  const auto [lo, hi] = reachableLayers(patch.triangle, tessellate::patchBox(phase_.frames(), patch));
+  // Its pieces' corners are on its edges or inside it, so their boxes are
+  // inside its box but for rounding, which a layer's margin covers.
+  pending_.push({patch, lo - 1, hi + 1, depth, false, pendingOrder_++});
+}
+
+void DisplacedSurface::takePending(int first, int last) {
   const tessellate::SurfaceFrames& frames = phase_.frames();
-  std::vector<tessellate::Patch> patches;
-  while (next_ < order_.size() && firstLayer_[order_[next_]] <= last) {
-    const std::uint32_t t = order_[next_++];
-    patches.clear();
-    tessellate::splitTriangle(frames, t, patchEdge_, patches);
-    for (const tessellate::Patch& p : patches) {
-      const auto [lo, hi] = reachableLayers(t, tessellate::patchBox(frames, p));
-      if (hi < first) continue;  // the stream is already past it
-      active_.push_back({p, lo, hi, false, {}});
+  while (next_ < order_.size() && firstLayer_[order_[next_]] <= last) addPending(tessellate::wholeTriangle(order_[next_++]), 0);
+  tessellate::Pieces pieces;
+  while (!pending_.empty() && pending_.top().firstLayer <= last) {
+    const PendingPatch p = pending_.top();
+    pending_.pop();
+    if (p.lastLayer < first) continue;  // the stream is already past it
+    if (p.leaf) {
+      active_.push_back({p.patch, p.firstLayer, p.lastLayer, false, {}});
+      continue;
     }
+    if (p.depth > tessellate::kMaxSplitDepth) throw std::logic_error("tessellation: patch splitting did not converge");
+    const int count = tessellate::splitOnce(frames, p.patch, patchEdge_, pieces);
+    if (count == 0) {
+      const auto [lo, hi] = reachableLayers(p.patch.triangle, tessellate::patchBox(frames, p.patch));
+      pending_.push({p.patch, lo, hi, p.depth, true, pendingOrder_++});
+    }
+    for (int i = 0; i < count; ++i) addPending(pieces[i], p.depth + 1);
   }
+}
+
+const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int first, int last) {
+  takePending(first, last);
   std::erase_if(active_, [&](const ActivePatch& a) {
     if (a.lastLayer >= first) return false;
     cachedBytes_ -= a.micro.bytes();

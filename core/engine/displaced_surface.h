@@ -9,12 +9,14 @@
 // the next band; the rest are dropped once the stream has passed them, so
 // memory follows the print's cross-section, not the object's size: through
 // the wings of the 12-inch insect in amber about 250 MB (600 MB as
-// separate triangles, plus a copy). Dropping patches the next band needs,
+// separate triangles, plus a copy). Base triangles are split into patches
+// only as the stream reaches each piece. Dropping patches the next band needs,
 // to keep under a cap, only had them displaced again a band later.
 #include <array>
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <queue>
 #include <span>
 #include <vector>
 
@@ -79,6 +81,26 @@ class DisplacedSurface {
     bool cached = false;
     voxel::FixedMesh micro;
   };
+  // A piece of a base triangle that the stream has not reached, kept
+  // unsplit until it does: a tall base triangle would otherwise hold all
+  // its patches from its lowest layer to its highest (at 12 inches about
+  // 70 MB of them through the insect in amber's dome and wings).
+  struct PendingPatch {
+    tessellate::Patch patch;
+    // Reachable layers: a final patch's own; a larger piece's one layer
+    // wider each way, so it is split before any of its patches is needed.
+    int firstLayer = 0, lastLayer = 0;
+    int depth = 0;
+    bool leaf = false;  // a patch, not to be split further
+    std::uint64_t order = 0;  // ties go first in, first out
+  };
+  struct LaterPending {
+    bool operator()(const PendingPatch& a, const PendingPatch& b) const {
+      return a.firstLayer != b.firstLayer ? a.firstLayer > b.firstLayer : a.order > b.order;
+    }
+  };
+  void addPending(const tessellate::Patch& patch, int depth);
+  void takePending(int first, int last);
 
   // Tessellates and displaces the patches into micro triangles in mm.
   void displacePatches(std::span<const tessellate::Patch> patches,
@@ -106,6 +128,8 @@ class DisplacedSurface {
   std::vector<std::uint32_t> order_;  // base triangles by first reachable layer
   std::vector<int> firstLayer_;       // of each base triangle
   std::size_t next_ = 0;
+  std::priority_queue<PendingPatch, std::vector<PendingPatch>, LaterPending> pending_;
+  std::uint64_t pendingOrder_ = 0;
   std::deque<ActivePatch> active_;
   std::size_t cachedBytes_ = 0;
   mutable std::int64_t clamped_ = 0;

@@ -32,18 +32,25 @@ PatchCorner midpoint(const SurfaceFrames& frames, std::uint32_t t, const PatchCo
   return m;
 }
 
-void split(const SurfaceFrames& frames, const Patch& patch, double maxEdge, int depth, std::vector<Patch>& out) {
-  if (depth > 60) throw std::logic_error("tessellation: patch splitting did not converge");
+void splitDown(const SurfaceFrames& frames, const Patch& patch, double maxEdge, int depth, std::vector<Patch>& out) {
+  if (depth > kMaxSplitDepth) throw std::logic_error("tessellation: patch splitting did not converge");
+  Pieces pieces;
+  const int count = splitOnce(frames, patch, maxEdge, pieces);
+  if (count == 0) out.push_back(patch);
+  for (int i = 0; i < count; ++i) splitDown(frames, pieces[i], maxEdge, depth + 1, out);
+}
+
+}  // namespace
+
+int splitOnce(const SurfaceFrames& frames, const Patch& patch, double maxEdge, Pieces& out) {
   const auto& c = patch.corners;
   bool longEdge[3];
   int count = 0;
   for (int e = 0; e < 3; ++e) count += longEdge[e] = patchEdgeLength(frames, patch.triangle, c[e], c[(e + 1) % 3]) > maxEdge;
-  if (count == 0) {
-    out.push_back(patch);
-    return;
-  }
+  if (count == 0) return 0;
+  int made = 0;
   auto make = [&](const PatchCorner& p, const PatchCorner& q, const PatchCorner& r) {
-    split(frames, Patch{patch.triangle, {p, q, r}}, maxEdge, depth + 1, out);
+    out[made++] = Patch{patch.triangle, {p, q, r}};
   };
   PatchCorner mid[3];
   for (int e = 0; e < 3; ++e)
@@ -53,7 +60,7 @@ void split(const SurfaceFrames& frames, const Patch& patch, double maxEdge, int 
     make(mid[0], c[1], mid[1]);
     make(mid[2], mid[1], c[2]);
     make(mid[0], mid[1], mid[2]);
-    return;
+    return made;
   }
   // Rotate so the split edges come first: with one, edge 0; with two,
   // edges 0 and 1.
@@ -67,7 +74,7 @@ void split(const SurfaceFrames& frames, const Patch& patch, double maxEdge, int 
   if (count == 1) {
     make(A, m0, C);
     make(m0, B, C);
-    return;
+    return made;
   }
   const PatchCorner& m1 = mid[(r + 1) % 3];
   make(m0, B, m1);
@@ -79,9 +86,8 @@ void split(const SurfaceFrames& frames, const Patch& patch, double maxEdge, int 
     make(A, m0, C);
     make(m0, m1, C);
   }
+  return made;
 }
-
-}  // namespace
 
 int sharedBaseEdge(const PatchCorner& a, const PatchCorner& b) {
   auto on = [](const PatchCorner& p, int e) { return p.edge == e || p.corner == e || p.corner == (e + 1) % 3; };
@@ -134,14 +140,18 @@ geometry::Box3 patchBox(const SurfaceFrames& frames, const Patch& p) {
   return b;
 }
 
-void splitTriangle(const SurfaceFrames& frames, std::uint32_t t, double maxEdge, std::vector<Patch>& out) {
+Patch wholeTriangle(std::uint32_t t) {
   Patch base;
   base.triangle = t;
   for (int k = 0; k < 3; ++k) {
     base.corners[k].corner = static_cast<std::int8_t>(k);
     base.corners[k].weights[k] = 1.0;
   }
-  split(frames, base, maxEdge, 0, out);
+  return base;
+}
+
+void splitTriangle(const SurfaceFrames& frames, std::uint32_t t, double maxEdge, std::vector<Patch>& out) {
+  splitDown(frames, wholeTriangle(t), maxEdge, 0, out);
 }
 
 }  // namespace openfab::tessellate

@@ -55,8 +55,21 @@ double patchEdgeLength(const SurfaceFrames& frames, std::uint32_t t, const Patch
 // weights), for edges inside a base triangle.
 bool canonicallyBefore(const PatchCorner& a, const PatchCorner& b);
 
+// Base triangle t as one patch.
+Patch wholeTriangle(std::uint32_t t);
+
+// Splits p once, halving its edges longer than `maxEdge` (mm), into 2 to
+// 4 pieces, and returns how many; 0 when no edge is that long. A patch's
+// pieces depend only on the patch, so splitting can stop at any patch and
+// go on later (DisplacedSurface splits lazily, by height).
+using Pieces = std::array<Patch, 4>;
+int splitOnce(const SurfaceFrames& frames, const Patch& p, double maxEdge, Pieces& out);
+
+// Splits that deep without converging mean a broken edge length.
+inline constexpr int kMaxSplitDepth = 60;
+
 // Appends the patches of base triangle t, none with an edge longer than
-// `maxEdge` (mm).
+// `maxEdge` (mm): splitOnce applied depth first.
 void splitTriangle(const SurfaceFrames& frames, std::uint32_t t, double maxEdge, std::vector<Patch>& out);
 
 }  // namespace openfab::tessellate

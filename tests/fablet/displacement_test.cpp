@@ -75,6 +75,23 @@ TEST(Displacement, OffsetSphereKeepsTheAnalyticVolumeAndStaysClosed) {
   }
 }
 
+TEST(Displacement, LargeTrianglesSplitAsTheStreamClimbsStayClosed) {
+  // A 20 mm cube of 12 triangles: each face is split into about a hundred
+  // patches, a piece at a time as the stream reaches it. Bands of a few
+  // layers (a small budget) and of many must give the same closed solid.
+  world::FabWorld w = testing::emptyWorld(150, 25.4 / 150, {40, 40, 40});
+  w.addObject(fabletObject(w, "cube", "cube.obj", 20, {10, 10, 10}, "Offset.ofl", {{"body", "a"}, {"amount", 0.5}}));
+  const Rendered wide = test::renderThreshold(w);
+  const Rendered narrow = test::renderThreshold(w, std::size_t(24) << 20);
+  EXPECT_EQ(wide.stats.openRows, 0);
+  EXPECT_EQ(narrow.stats.openRows, 0);
+  EXPECT_EQ(narrow.sink->layers(), wide.sink->layers());
+  // Offset along the averaged normals, the faces move out by up to 0.5 mm.
+  const double volume = wide.sink->count(1) * testing::voxelVolumeMm3(w.printer);
+  EXPECT_GT(volume, 20.0 * 20 * 20 * 1.02);
+  EXPECT_LT(volume, 21.0 * 21 * 21);
+}
+
 TEST(Displacement, ASmallerUserBoundWinsAndHoldsTheSurfaceToIt) {
   const world::FabWorld w = offsetSphere(2.0, 0.5);
   auto stage = runtime()->makeStage(w, w.objects[0], {});

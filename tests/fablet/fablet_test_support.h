@@ -41,8 +41,9 @@ struct Rendered {
   std::unique_ptr<testing::MemorySink> sink;
   output::RenderStats stats;
 };
-inline Rendered renderThreshold(const world::FabWorld& world) {
+inline Rendered renderThreshold(const world::FabWorld& world, std::size_t memoryBudgetBytes = engine::RenderOptions{}.memoryBudgetBytes) {
   engine::RenderOptions options;
+  options.memoryBudgetBytes = memoryBudgetBytes;
   options.dither = "threshold";
   options.support = false;
   options.stages = runtime()->stageFactory();
