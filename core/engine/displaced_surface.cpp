@@ -146,12 +146,18 @@ void DisplacedSurface::finishBand(int last) {
   pieces_.clear();
   // A patch the stream has not passed reaches into the next band, which
   // would displace it again at once if it went now: it stays.
-  for (ActivePatch& a : active_)
-    if (a.cached && a.lastLayer <= last) {
-      cachedBytes_ -= a.micro.bytes();
+  // Of one that stays, the micro triangles below the next band go.
+  for (ActivePatch& a : active_) {
+    if (!a.cached) continue;
+    cachedBytes_ -= a.micro.bytes();
+    if (a.lastLayer <= last) {
       a.micro = {};
       a.cached = false;
+    } else {
+      a.micro.dropBelow(last + 1);
+      cachedBytes_ += a.micro.bytes();
     }
+  }
 }
 
 void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,

@@ -102,6 +102,10 @@ class PrintSession::Impl {
     // since support below an overhang is printed long before the overhang.
     const bool support = options_.support.value_or(world_.render.support) && world_.printer.supportMaterialId;
     if (support) {
+      if (layerCount() > support::SupportMap::kMaxLayers)
+        throw InputError(label(), "render.support: the print is " + std::to_string(layerCount()) +
+                                      " layers tall; support is computed for at most " +
+                                      std::to_string(support::SupportMap::kMaxLayers) + " layers");
       support_ = std::make_unique<support::SupportMap>(
           frame_, support::ColumnWindow{slab_.originColumn, slab_.originColumn + slab_.columns, slab_.originRow,
                                         slab_.originRow + slab_.rows});
@@ -154,7 +158,7 @@ class PrintSession::Impl {
     info.lastLayer = last;
     info.originVoxel[0] = slab_.originColumn;
     info.originVoxel[1] = slab_.originRow;
-    if (support_) info.supportTops = support_->tops();
+    if (support_) info.supportHeights = support_->heights();
     sink.begin(info);
     const int resumeAt = sink.resumeFromLayer();
     if (resumeAt > first) first = std::min(resumeAt, last + 1);

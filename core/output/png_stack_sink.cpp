@@ -117,14 +117,14 @@ void PngStackSink::begin(const PrintInfo& info) {
 
 void PngStackSink::writeSupportMap() {
   supportCrc_.clear();
-  if (info_.supportTops.empty()) return;
+  if (info_.supportHeights.empty()) return;
   // 16-bit height map: the number of layers of material in each column's
   // shadow (top layer + 1), 0 where nothing is above the plate.
   PngFormat format{info_.width, info_.height, 1, 16, options_.compression};
   const auto bytes = encodePng(format, [&](int row, std::uint8_t* out) {
-    const std::int32_t* tops = info_.supportTops.data() + std::size_t(row) * info_.width;
+    const std::uint16_t* heights = info_.supportHeights.data() + std::size_t(row) * info_.width;
     for (int x = 0; x < info_.width; ++x) {
-      const auto v = static_cast<std::uint16_t>(std::clamp(tops[x] + 1, 0, 65535));
+      const std::uint16_t v = heights[x];
       out[2 * x] = static_cast<std::uint8_t>(v >> 8);
       out[2 * x + 1] = static_cast<std::uint8_t>(v & 0xff);
     }

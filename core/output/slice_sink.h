@@ -26,9 +26,9 @@ struct PrintInfo {
   int firstLayer = 0;          // first layer rendered (0-based; --slices)
   int lastLayer = 0;           // last layer rendered, inclusive
   std::int64_t originVoxel[3] = {0, 0, 0};  // slice (0,0) in build-volume voxels
-  // Support depth map, width x height: the highest populated layer of each
-  // column (-1: none). Empty when the print has no support.
-  std::span<const std::int32_t> supportTops;
+  // Support height map, width x height: each column's highest populated
+  // layer + 1 (0: none). Empty when the print has no support.
+  std::span<const std::uint16_t> supportHeights;
 };
 
 // One layer of palette slots (0 = void, k = printer.materials[k-1]),

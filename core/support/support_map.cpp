@@ -45,7 +45,7 @@ std::vector<TopTriangle> snapTriangles(std::span<const std::array<glm::dvec3, 3>
 }  // namespace
 
 SupportMap::SupportMap(const voxel::VoxelFrame& frame, const ColumnWindow& window)
-    : frame_(frame), window_(window), top_(std::size_t(window.width()) * window.height(), -1) {}
+    : frame_(frame), window_(window), height_(std::size_t(window.width()) * window.height(), 0) {}
 
 void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
   const auto triangles = snapTriangles(in, frame_);
@@ -78,27 +78,28 @@ void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
       // The highest top the triangle can give a column: columns already at
       // or above it (under the dome's top, everywhere its bottom lies) skip
       // the exact test and its 128-bit division.
-      const i64 highest = voxel::firstCentreAtOrAbove(std::max({t.z[0], t.z[1], t.z[2]})) - 1;
+      const i64 highest = voxel::firstCentreAtOrAbove(std::max({t.z[0], t.z[1], t.z[2]}));
       const bool tl0 = topLeft(t.x[1], t.y[1], t.x[2], t.y[2]);
       const bool tl1 = topLeft(t.x[2], t.y[2], t.x[0], t.y[0]);
       const bool tl2 = topLeft(t.x[0], t.y[0], t.x[1], t.y[1]);
       for (i64 row = r0; row <= r1; ++row) {
         const i64 yc = voxel::VoxelFrame::centreFixed(row);
-        std::int32_t* tops = top_.data() + std::size_t(row - window_.rowLo) * window_.width();
+        std::uint16_t* heights = height_.data() + std::size_t(row - window_.rowLo) * window_.width();
         for (i64 col = c0; col <= c1; ++col) {
-          if (tops[col - window_.colLo] >= highest) continue;
+          if (heights[col - window_.colLo] >= highest) continue;
           const i64 xc = voxel::VoxelFrame::centreFixed(col);
           const i64 w0 = edge(t.x[1], t.y[1], t.x[2], t.y[2], xc, yc);
           const i64 w1 = edge(t.x[2], t.y[2], t.x[0], t.y[0], xc, yc);
           const i64 w2 = edge(t.x[0], t.y[0], t.x[1], t.y[1], xc, yc);
           if (!covers(w0, tl0) || !covers(w1, tl1) || !covers(w2, tl2)) continue;
-          // Layers strictly below the crossing: the first centre at or above
-          // it, minus one (the same voxel-centre rule as voxelization).
+          // The layers strictly below the crossing are the height: up to the
+          // first centre at or above it (the same voxel-centre rule as
+          // voxelization).
           const i128 W = i128(w0) + w1 + w2;
           const i128 N = i128(w0) * t.z[0] + i128(w1) * t.z[1] + i128(w2) * t.z[2];
-          const i64 first = voxel::firstCentreAtOrAbove(N, W);
-          std::int32_t& top = tops[col - window_.colLo];
-          top = std::max<std::int32_t>(top, static_cast<std::int32_t>(first - 1));
+          const i64 first = std::clamp<i64>(voxel::firstCentreAtOrAbove(N, W), 0, kMaxLayers);
+          std::uint16_t& height = heights[col - window_.colLo];
+          height = std::max(height, static_cast<std::uint16_t>(first));
         }
       }
     }
@@ -110,19 +111,21 @@ bool SupportMap::couldRaise(const glm::dvec3& lo, const glm::dvec3& hi) const {
   const i64 c1 = std::min<i64>(voxel::lastCentreAtOrBelow(frame_.toFixed(hi.x, 0)), window_.colHi - 1);
   const i64 r0 = std::max<i64>(voxel::firstCentreAtOrAbove(frame_.toFixed(lo.y, 1)), window_.rowLo);
   const i64 r1 = std::min<i64>(voxel::lastCentreAtOrBelow(frame_.toFixed(hi.y, 1)), window_.rowHi - 1);
-  // The highest top anything in the box can give: the layers strictly
+  // The greatest height anything in the box can give: the layers strictly
   // below its highest point.
-  const i64 top = voxel::firstCentreAtOrAbove(frame_.toFixed(hi.z, 2)) - 1;
+  const i64 highest = voxel::firstCentreAtOrAbove(frame_.toFixed(hi.z, 2));
   for (i64 row = r0; row <= r1; ++row)
     for (i64 col = c0; col <= c1; ++col)
-      if (top_[std::size_t(row - window_.rowLo) * window_.width() + (col - window_.colLo)] < top) return true;
+      if (height_[std::size_t(row - window_.rowLo) * window_.width() + (col - window_.colLo)] < highest) return true;
   return false;
 }
 
 std::int64_t SupportMap::fillLayer(std::int32_t layer, std::span<std::uint8_t> slots, std::uint8_t supportSlot) const {
   std::int64_t filled = 0;
+  // Below the highest populated layer: layer + 1 < height.
+  const std::int32_t above = layer + 1;
   for (std::size_t v = 0; v < slots.size(); ++v)
-    if (slots[v] == 0 && layer < top_[v]) {
+    if (slots[v] == 0 && above < height_[v]) {
       slots[v] = supportSlot;
       ++filled;
     }

@@ -1,8 +1,10 @@
 #pragma once
 // Support material (thesis §6.1 "Calculate support", Fig. 6-2). Before
 // streaming, an orthographic fixed-point rasterization along the build axis
-// records for every voxel column the highest layer that holds material.
-// During output, an empty voxel below that layer becomes support material.
+// records for every voxel column its height: the layers from the plate up
+// to the highest that holds material. During output, an empty voxel below
+// that layer becomes support material. Heights are 16-bit (26 MB for a
+// 12-inch square plate at 300 DPI), as in the support map's PNG.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -23,6 +25,9 @@ struct ColumnWindow {
 
 class SupportMap {
  public:
+  // The tallest print a map can hold, in layers.
+  static constexpr std::int32_t kMaxLayers = 65535;
+
   SupportMap(const voxel::VoxelFrame& frame, const ColumnWindow& window);
 
   // Rasterizes triangles (printer mm) into the map. Surfaces come in
@@ -37,10 +42,10 @@ class SupportMap {
   bool couldRaise(const glm::dvec3& lo, const glm::dvec3& hi) const;
 
   const ColumnWindow& window() const { return window_; }
-  // Highest populated layer of local column (x, y), or -1 for none.
-  std::int32_t top(std::int32_t x, std::int32_t y) const { return top_[std::size_t(y) * window_.width() + x]; }
-  std::span<const std::int32_t> tops() const { return top_; }
-  std::size_t bytes() const { return top_.size() * sizeof(std::int32_t); }
+  // Per local column, row by row: its highest populated layer + 1, or 0
+  // for none.
+  std::span<const std::uint16_t> heights() const { return height_; }
+  std::size_t bytes() const { return height_.size() * sizeof(std::uint16_t); }
 
   // Turns the empty voxels of one layer that lie below their column's top
   // into `supportSlot`; returns how many it filled.
@@ -49,7 +54,7 @@ class SupportMap {
  private:
   voxel::VoxelFrame frame_;
   ColumnWindow window_;
-  std::vector<std::int32_t> top_;
+  std::vector<std::uint16_t> height_;
 };
 
 }  // namespace openfab::support

@@ -41,10 +41,31 @@ FixedMesh::FixedMesh(const std::vector<glm::dvec3>& positions, std::size_t first
     lastLayer_ = std::max(lastLayer_, made->lastLayer);
   }
   if (triangles_.empty()) firstLayer_ = 0, lastLayer_ = -1;
+  sortByLastLayer();
   // Most micro triangles of a flat region cut no layer centre; keep only
-  // the vertices of those kept, in their order.
+  // the vertices of those kept.
+  dropUnusedVertices();
+}
+
+int FixedMesh::lastLayerOf(const std::array<std::uint16_t, 3>& t) const {
+  return static_cast<int>(lastCentreAtOrBelow(std::max({vertices_[t[0]].z, vertices_[t[1]].z, vertices_[t[2]].z})));
+}
+
+void FixedMesh::sortByLastLayer() {
+  // Counting sort: a patch spans a few dozen layers.
+  std::vector<int> key(triangles_.size());
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = lastLayerOf(triangles_[i]) - firstLayer_;
+  std::vector<std::uint32_t> start(std::size_t(std::max(lastLayer_ - firstLayer_, 0)) + 2, 0);
+  for (const int k : key) ++start[std::size_t(k) + 1];
+  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  std::vector<std::array<std::uint16_t, 3>> sorted(triangles_.size());
+  for (std::size_t i = 0; i < key.size(); ++i) sorted[start[std::size_t(key[i])]++] = triangles_[i];
+  triangles_ = std::move(sorted);
+}
+
+void FixedMesh::dropUnusedVertices() {
   constexpr std::uint32_t kUnused = ~0u;
-  std::vector<std::uint32_t> renumber(count, kUnused);
+  std::vector<std::uint32_t> renumber(vertices_.size(), kUnused);
   std::vector<glm::i32vec3> kept;
   for (auto& tri : triangles_)
     for (std::uint16_t& v : tri) {
@@ -57,6 +78,19 @@ FixedMesh::FixedMesh(const std::vector<glm::dvec3>& positions, std::size_t first
   vertices_ = std::move(kept);
   vertices_.shrink_to_fit();
   triangles_.shrink_to_fit();
+}
+
+void FixedMesh::dropBelow(int layer) {
+  const auto passed = std::partition_point(triangles_.begin(), triangles_.end(),
+                                           [&](const auto& t) { return lastLayerOf(t) < layer; });
+  const std::size_t n = std::size_t(passed - triangles_.begin());
+  if (4 * n < triangles_.size() || n == 0) return;
+  triangles_.erase(triangles_.begin(), passed);
+  if (triangles_.empty()) {
+    *this = FixedMesh();
+    return;
+  }
+  dropUnusedVertices();
 }
 
 FixedTriangle FixedMesh::triangle(std::size_t i) const {

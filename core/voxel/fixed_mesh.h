@@ -7,7 +7,9 @@
 //
 // Triangles are kept as FixedTriangle::make would keep them: oriented
 // counter-clockwise in (y, z), without those edge-on from x or spanning no
-// layer centre, so voxelizing either form gives the same crossings.
+// layer centre, so voxelizing either form gives the same crossings. They
+// are in order of their last layer, so a stream can drop the ones it has
+// passed (dropBelow).
 #include <array>
 #include <cstdint>
 #include <span>
@@ -34,6 +36,11 @@ class FixedMesh {
   FixedMesh() = default;
 
   std::size_t size() const { return triangles_.size(); }
+  // Drops the triangles that cut no layer from `layer` up, and the vertices
+  // only they use, once they are a quarter of the mesh: a patch that the
+  // stream passes in many bands is copied a few times, not every band.
+  void dropBelow(int layer);
+
   // Triangle i, as FixedTriangle::make makes it.
   FixedTriangle triangle(std::size_t i) const;
   std::span<const glm::i32vec3> vertices() const { return vertices_; }
@@ -47,6 +54,11 @@ class FixedMesh {
   std::size_t bytes() const;
 
  private:
+  int lastLayerOf(const std::array<std::uint16_t, 3>& triangle) const;
+  void sortByLastLayer();  // stable
+  // Keeps only the vertices the triangles use, renumbered in order of use.
+  void dropUnusedVertices();
+
   std::vector<glm::i32vec3> vertices_;
   std::vector<std::array<std::uint16_t, 3>> triangles_;
   int firstLayer_ = 0, lastLayer_ = -1;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <tuple>
 
 #include "core/geometry/mesh_reader.h"
 #include "core/voxel/fixed_mesh.h"
@@ -51,13 +52,56 @@ TEST(FixedMesh, GivesTheCrossingsOfItsTrianglesSnappedOneByOne) {
     crossings += a.size();
   }
   EXPECT_GT(crossings, 10000u);
-  // Each triangle is as FixedTriangle::make makes it, oriented the same way.
-  for (std::size_t i = 0; i < mesh.size(); i += 97) {
-    const voxel::FixedTriangle t = mesh.triangle(i);
-    EXPECT_TRUE(std::equal(t.y, t.y + 3, one[i].y) && std::equal(t.z, t.z + 3, one[i].z)) << i;
-    EXPECT_EQ(t.firstLayer, one[i].firstLayer);
+  // Each triangle is as FixedTriangle::make makes it, oriented the same
+  // way, and they come in order of their last layer.
+  using Key = std::tuple<std::array<std::int32_t, 3>, std::array<std::int32_t, 3>, std::array<std::int32_t, 3>, int, int>;
+  auto key = [](const voxel::FixedTriangle& t) {
+    return Key{{t.x[0], t.x[1], t.x[2]}, {t.y[0], t.y[1], t.y[2]}, {t.z[0], t.z[1], t.z[2]}, t.firstLayer, t.lastLayer};
+  };
+  std::vector<Key> fromMesh, fromOne;
+  for (std::size_t i = 0; i < mesh.size(); ++i) {
+    fromMesh.push_back(key(mesh.triangle(i)));
+    if (i > 0) EXPECT_LE(mesh.triangle(i - 1).lastLayer, mesh.triangle(i).lastLayer) << i;
   }
+  for (const auto& t : one) fromOne.push_back(key(t));
+  std::sort(fromMesh.begin(), fromMesh.end());
+  std::sort(fromOne.begin(), fromOne.end());
+  EXPECT_EQ(fromMesh, fromOne);
   EXPECT_LT(mesh.bytes(), one.size() * sizeof(voxel::FixedTriangle) / 3);
+}
+
+TEST(FixedMesh, DropsWhatTheStreamHasPassedAndKeepsTheCrossingsAbove) {
+  geometry::TriangleMesh bunny = geometry::readMeshFile(std::string(OPENFAB_SAMPLES) + "/meshes/bunny-closed-6k.obj");
+  voxel::VoxelFrame frame;
+  frame.voxelSizeMm = {0.1, 0.1, 0.05};
+  for (auto& p : bunny.positions) p = p * 40.0 + glm::dvec3(5.013, 5.0071, 5.0037);
+  const voxel::FixedMesh whole(bunny.positions, 0, bunny.positions.size(), bunny.triangles, frame);
+  const int first = whole.firstLayer(), last = whole.lastLayer();
+  ASSERT_GT(last - first, 20);
+  auto crossings = [](const voxel::FixedMesh& m, int layer) {
+    std::vector<voxel::Crossing> c;
+    voxel::collectCrossings(m, {layer, 0, 100000, 0, 100000}, c);
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  voxel::FixedMesh mesh = whole;
+  // A few layers in: less than a quarter has passed, and nothing is copied.
+  mesh.dropBelow(first + 2);
+  EXPECT_EQ(mesh.size(), whole.size());
+  const int middle = (first + last) / 2;
+  mesh.dropBelow(middle);
+  EXPECT_LT(mesh.size(), whole.size() * 3 / 4);
+  EXPECT_LT(mesh.bytes(), whole.bytes() * 3 / 4);
+  std::size_t seen = 0;
+  for (int layer = middle; layer <= last; ++layer) {
+    const auto kept = crossings(mesh, layer), all = crossings(whole, layer);
+    ASSERT_TRUE(std::equal(kept.begin(), kept.end(), all.begin(), all.end(), sameCrossing)) << "layer " << layer;
+    seen += all.size();
+  }
+  EXPECT_GT(seen, 1000u);
+  mesh.dropBelow(last + 1);
+  EXPECT_EQ(mesh.size(), 0u);
+  EXPECT_EQ(mesh.bytes(), 0u);
 }
 
 TEST(FixedMesh, KeepsOnlyTheVerticesOfTrianglesThatCutALayer) {

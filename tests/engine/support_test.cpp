@@ -1,6 +1,7 @@
 // Support material appears exactly below overhangs (thesis Fig. 6-2).
 #include <gtest/gtest.h>
 
+#include "core/common/error.h"
 #include "tests/support/test_worlds.h"
 
 namespace openfab {
@@ -52,6 +53,28 @@ TEST(Support, CanBeSwitchedOff) {
   options.support = false;
   engine::render(w, options, sink);
   EXPECT_EQ(sink.count(w.printer.slotOf(9)), 0);
+}
+
+TEST(Support, APrintTallerThanTheSupportMapHoldsIsRefusedByName) {
+  // 70 000 layers of 1 um: more than a 16-bit support height can count.
+  auto w = testing::emptyWorld(254, 0.001, {20, 20, 80});
+  w.addMaterial(9, "support", {128, 128, 128});
+  w.printer.supportMaterialId = 9;
+  testing::addObject(w, "post", testing::boxMesh({9.013, 9.013, 0}, {11.013, 11.013, 70.0}), 1);
+  testing::MemorySink sink;
+  try {
+    engine::render(w, {}, sink);
+    ADD_FAILURE() << "rendered";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("render.support"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("70000 layers"), std::string::npos) << e.what();
+  }
+  // Without support it is only tall.
+  engine::RenderOptions options;
+  options.support = false;
+  options.layers = std::pair{69990, 69999};
+  engine::render(w, options, sink);
+  EXPECT_EQ(sink.count(1), 20 * 20 * 10);
 }
 
 }  // namespace
