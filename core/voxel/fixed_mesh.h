@@ -1,7 +1,10 @@
 #pragma once
 // A small mesh snapped to the fixed-point voxel lattice: shared vertices
 // and index triples, a quarter of the memory of the same triangles as
-// FixedTriangle (12 bytes a triangle instead of 44). Displaced surfaces
+// FixedTriangle (about 12 bytes a triangle instead of 44). Vertices are
+// 16-bit offsets from the mesh's lowest corner when it spans at most 256
+// voxels along each axis (a patch does, but for huge displacements), and
+// 32-bit coordinates otherwise. Displaced surfaces
 // keep their micro geometry this way while the stream passes it, since a
 // band of layers through a flat part can cut millions of micro triangles.
 //
@@ -15,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include <glm/gtc/type_precision.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/voxel/fixed_triangle.h"
@@ -43,7 +47,8 @@ class FixedMesh {
 
   // Triangle i, as FixedTriangle::make makes it.
   FixedTriangle triangle(std::size_t i) const;
-  std::span<const glm::i32vec3> vertices() const { return vertices_; }
+  glm::i32vec3 vertex(std::size_t i) const { return far_.empty() ? origin_ + glm::i32vec3(near_[i]) : far_[i]; }
+  std::size_t vertexCount() const { return far_.empty() ? near_.size() : far_.size(); }
   std::span<const std::array<std::uint16_t, 3>> triangles() const { return triangles_; }
   // The corners as a FixedTriangle, without its layers.
   static FixedTriangle unsnapped(const glm::i32vec3& a, const glm::i32vec3& b, const glm::i32vec3& c);
@@ -54,13 +59,15 @@ class FixedMesh {
   std::size_t bytes() const;
 
  private:
-  int lastLayerOf(const std::array<std::uint16_t, 3>& triangle) const;
-  void sortByLastLayer();  // stable
-  // Keeps only the vertices the triangles use, renumbered in order of use.
-  void dropUnusedVertices();
+  using Triangle = std::array<std::uint16_t, 3>;
+  void sortByLastLayer(std::span<const glm::i32vec3> vertices);  // stable
+  // Keeps the vertices the triangles use, renumbered in order of use.
+  void keepUsed(std::span<const glm::i32vec3> vertices);
 
-  std::vector<glm::i32vec3> vertices_;
-  std::vector<std::array<std::uint16_t, 3>> triangles_;
+  glm::i32vec3 origin_{0};
+  std::vector<glm::u16vec3> near_;  // offsets from origin_, or
+  std::vector<glm::i32vec3> far_;   // coordinates
+  std::vector<Triangle> triangles_;
   int firstLayer_ = 0, lastLayer_ = -1;
 };
 

@@ -77,9 +77,8 @@ void collectCrossings(std::span<const FixedTriangle> triangles, std::span<const 
 
 void collectCrossings(const FixedMesh& mesh, const LayerWindow& window, std::vector<Crossing>& out) {
   const i64 zc = VoxelFrame::centreFixed(window.layer);
-  const auto v = mesh.vertices();
   for (const auto& tri : mesh.triangles()) {
-    const glm::i32vec3 &a = v[tri[0]], &b = v[tri[1]], &c = v[tri[2]];
+    const glm::i32vec3 a = mesh.vertex(tri[0]), b = mesh.vertex(tri[1]), c = mesh.vertex(tri[2]);
     // The triangle cuts the layer iff its z range holds the layer's centre.
     if (std::min({a.z, b.z, c.z}) > zc || std::max({a.z, b.z, c.z}) < zc) continue;
     FixedTriangle t = FixedMesh::unsnapped(a, b, c);

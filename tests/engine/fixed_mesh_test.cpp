@@ -14,15 +14,16 @@ namespace {
 
 bool sameCrossing(const voxel::Crossing& a, const voxel::Crossing& b) { return a.row == b.row && a.column == b.column; }
 
-TEST(FixedMesh, GivesTheCrossingsOfItsTrianglesSnappedOneByOne) {
+// The bunny `sizeMm` long in x, snapped as one mesh and one triangle at a
+// time; `vertexBytes` is what the mesh should spend on a vertex.
+void expectTheCrossingsOfItsTrianglesSnappedOneByOne(double sizeMm, std::size_t vertexBytes) {
   geometry::TriangleMesh bunny = geometry::readMeshFile(std::string(OPENFAB_SAMPLES) + "/meshes/bunny-closed-6k.obj");
-  // Scaled so that its triangles are about a voxel, as micro triangles are,
-  // and moved off the lattice.
+  // Moved off the lattice.
   voxel::VoxelFrame frame;
   frame.voxelSizeMm = {0.0847, 0.0423, 0.03};
   geometry::Box3 box;
   for (const auto& p : bunny.positions) box.extend(p);
-  const double scale = 4.0 / (box.hi.x - box.lo.x);
+  const double scale = sizeMm / (box.hi.x - box.lo.x);
   for (auto& p : bunny.positions) p = (p - box.lo) * scale + glm::dvec3(1.013, 1.0071, 1.0037);
 
   const voxel::FixedMesh mesh(bunny.positions, 0, bunny.positions.size(), bunny.triangles, frame);
@@ -67,7 +68,17 @@ TEST(FixedMesh, GivesTheCrossingsOfItsTrianglesSnappedOneByOne) {
   std::sort(fromMesh.begin(), fromMesh.end());
   std::sort(fromOne.begin(), fromOne.end());
   EXPECT_EQ(fromMesh, fromOne);
+  EXPECT_EQ(mesh.bytes(), mesh.vertexCount() * vertexBytes + mesh.size() * 6);
   EXPECT_LT(mesh.bytes(), one.size() * sizeof(voxel::FixedTriangle) / 3);
+}
+
+TEST(FixedMesh, GivesTheCrossingsOfItsTrianglesSnappedOneByOne) {
+  // Triangles about a voxel, as micro triangles are: 16-bit offsets.
+  expectTheCrossingsOfItsTrianglesSnappedOneByOne(4.0, 6);
+}
+
+TEST(FixedMesh, AMeshWiderThan256VoxelsKeepsFullCoordinates) {
+  expectTheCrossingsOfItsTrianglesSnappedOneByOne(30.0, 12);
 }
 
 TEST(FixedMesh, DropsWhatTheStreamHasPassedAndKeepsTheCrossingsAbove) {
@@ -113,7 +124,7 @@ TEST(FixedMesh, KeepsOnlyTheVerticesOfTrianglesThatCutALayer) {
                                           {1, 1, 0.5},  {1, 2, 1.5},  {1, 1.5, 2.5}};
   const voxel::FixedMesh mesh(points, 0, points.size(), {{0, 1, 2}, {1, 3, 2}, {4, 5, 6}}, frame);
   ASSERT_EQ(mesh.size(), 1u);
-  EXPECT_EQ(mesh.vertices().size(), 3u);
+  EXPECT_EQ(mesh.vertexCount(), 3u);
   EXPECT_EQ(mesh.firstLayer(), 5);
   EXPECT_EQ(mesh.lastLayer(), 24);
 }
