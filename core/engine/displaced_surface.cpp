@@ -95,7 +95,7 @@ void DisplacedSurface::takePending(int first, int last) {
     pending_.pop();
     if (p.lastLayer < first) continue;  // the stream is already past it
     if (p.leaf) {
-      active_.push_back({p.patch, p.firstLayer, p.lastLayer, false, {}});
+      reached_.push_back(p);
       continue;
     }
     if (p.depth > tessellate::kMaxSplitDepth) throw std::logic_error("tessellation: patch splitting did not converge");
@@ -109,55 +109,54 @@ void DisplacedSurface::takePending(int first, int last) {
 }
 
 const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int first, int last) {
-  takePending(first, last);
   std::erase_if(active_, [&](const ActivePatch& a) {
     if (a.lastLayer >= first) return false;
     cachedBytes_ -= a.micro.bytes();
     return true;
   });
-
-  std::vector<ActivePatch*> todo;
-  for (ActivePatch& a : active_)
-    if (a.firstLayer <= last && !a.cached) todo.push_back(&a);
+  // Every patch the stream reaches is displaced at once, and only its
+  // micro geometry stays.
+  reached_.clear();
+  takePending(first, last);
   std::vector<tessellate::Patch> work;
+  std::vector<voxel::FixedMesh> meshes;
   tessellate::DisplacedPatches displaced;
-  for (std::size_t first = 0; first < todo.size(); first += kPatchesPerBatch) {
-    const std::size_t count = std::min(kPatchesPerBatch, todo.size() - first);
+  for (std::size_t at = 0; at < reached_.size(); at += kPatchesPerBatch) {
+    const std::size_t count = std::min(kPatchesPerBatch, reached_.size() - at);
     work.resize(count);
-    for (std::size_t k = 0; k < count; ++k) work[k] = todo[first + k]->patch;
+    for (std::size_t k = 0; k < count; ++k) work[k] = reached_[at + k].patch;
     tessellate::displacePatches(phase_, work, displaced);
     clamped_ += displaced.clamped;
+    meshes.assign(count, {});
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
-      todo[first + k]->micro = voxel::FixedMesh(displaced.positions, displaced.firstPoint[k],
-                                                displaced.firstPoint[k + 1] - displaced.firstPoint[k],
-                                                displaced.micro[k].triangles, frame_);
-      todo[first + k]->cached = true;
+      meshes[k] = voxel::FixedMesh(displaced.positions, displaced.firstPoint[k],
+                                   displaced.firstPoint[k + 1] - displaced.firstPoint[k], displaced.micro[k].triangles,
+                                   frame_);
     });
-    for (std::size_t k = 0; k < count; ++k) cachedBytes_ += todo[first + k]->micro.bytes();
+    for (std::size_t k = 0; k < count; ++k) {
+      cachedBytes_ += meshes[k].bytes();
+      active_.push_back({reached_[at + k].firstLayer, reached_[at + k].lastLayer, std::move(meshes[k])});
+    }
   }
 
   pieces_.clear();
   for (const ActivePatch& a : active_)
-    if (a.firstLayer <= last && a.micro.firstLayer() <= last && a.micro.lastLayer() >= first) pieces_.push_back(&a.micro);
+    if (a.micro.firstLayer() <= last && a.micro.lastLayer() >= first) pieces_.push_back(&a.micro);
   return pieces_;
 }
 
 void DisplacedSurface::finishBand(int last) {
   pieces_.clear();
   // A patch the stream has not passed reaches into the next band, which
-  // would displace it again at once if it went now: it stays.
-  // Of one that stays, the micro triangles below the next band go.
-  for (ActivePatch& a : active_) {
-    if (!a.cached) continue;
+  // would displace it again at once if it went now: it stays, less the
+  // micro triangles below the next band.
+  std::erase_if(active_, [&](ActivePatch& a) {
     cachedBytes_ -= a.micro.bytes();
-    if (a.lastLayer <= last) {
-      a.micro = {};
-      a.cached = false;
-    } else {
-      a.micro.dropBelow(last + 1);
-      cachedBytes_ += a.micro.bytes();
-    }
-  }
+    if (a.lastLayer <= last) return true;
+    a.micro.dropBelow(last + 1);
+    cachedBytes_ += a.micro.bytes();
+    return false;
+  });
 }
 
 void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,

@@ -75,10 +75,9 @@ class DisplacedSurface {
   std::size_t bytes() const { return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]); }
 
  private:
+  // A patch the stream has reached: its displaced micro geometry.
   struct ActivePatch {
-    tessellate::Patch patch;
     int firstLayer = 0, lastLayer = 0;  // reachable under any displacement
-    bool cached = false;
     voxel::FixedMesh micro;
   };
   // A piece of a base triangle that the stream has not reached, kept
@@ -100,6 +99,8 @@ class DisplacedSurface {
     }
   };
   void addPending(const tessellate::Patch& patch, int depth);
+  // Splits the pieces that layers [first, last] reach; the patches among
+  // them go to reached_.
   void takePending(int first, int last);
 
   // Tessellates and displaces the patches into micro triangles in mm.
@@ -130,6 +131,7 @@ class DisplacedSurface {
   std::size_t next_ = 0;
   std::priority_queue<PendingPatch, std::vector<PendingPatch>, LaterPending> pending_;
   std::uint64_t pendingOrder_ = 0;
+  std::vector<PendingPatch> reached_;  // leaves taken by this band's takePending
   std::deque<ActivePatch> active_;
   std::size_t cachedBytes_ = 0;
   mutable std::int64_t clamped_ = 0;
