@@ -86,7 +86,7 @@ void DisplacedSurface::addPending(const tessellate::Patch& patch, int depth) {
   pending_.push({patch, lo - 1, hi + 1, depth, false, pendingOrder_++});
 }
 
-void DisplacedSurface::takePending(int first, int last) {
+void DisplacedSurface::takePending(int first, int last, std::vector<PendingPatch>& reached) {
   const tessellate::SurfaceFrames& frames = phase_.frames();
   while (next_ < order_.size() && firstLayer_[order_[next_]] <= last) addPending(tessellate::wholeTriangle(order_[next_++]), 0);
   tessellate::Pieces pieces;
@@ -95,7 +95,7 @@ void DisplacedSurface::takePending(int first, int last) {
     pending_.pop();
     if (p.lastLayer < first) continue;  // the stream is already past it
     if (p.leaf) {
-      reached_.push_back(p);
+      reached.push_back(p);
       continue;
     }
     if (p.depth > tessellate::kMaxSplitDepth) throw std::logic_error("tessellation: patch splitting did not converge");
@@ -109,22 +109,17 @@ void DisplacedSurface::takePending(int first, int last) {
 }
 
 const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int first, int last) {
-  std::erase_if(active_, [&](const ActivePatch& a) {
-    if (a.lastLayer >= first) return false;
-    cachedBytes_ -= a.micro.bytes();
-    return true;
-  });
   // Every patch the stream reaches is displaced at once, and only its
   // micro geometry stays.
-  reached_.clear();
-  takePending(first, last);
+  std::vector<PendingPatch> reached;
+  takePending(first, last, reached);
   std::vector<tessellate::Patch> work;
   std::vector<voxel::FixedMesh> meshes;
   tessellate::DisplacedPatches displaced;
-  for (std::size_t at = 0; at < reached_.size(); at += kPatchesPerBatch) {
-    const std::size_t count = std::min(kPatchesPerBatch, reached_.size() - at);
+  for (std::size_t at = 0; at < reached.size(); at += kPatchesPerBatch) {
+    const std::size_t count = std::min(kPatchesPerBatch, reached.size() - at);
     work.resize(count);
-    for (std::size_t k = 0; k < count; ++k) work[k] = reached_[at + k].patch;
+    for (std::size_t k = 0; k < count; ++k) work[k] = reached[at + k].patch;
     tessellate::displacePatches(phase_, work, displaced);
     clamped_ += displaced.clamped;
     meshes.assign(count, {});
@@ -135,7 +130,7 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
     });
     for (std::size_t k = 0; k < count; ++k) {
       cachedBytes_ += meshes[k].bytes();
-      active_.push_back({reached_[at + k].firstLayer, reached_[at + k].lastLayer, std::move(meshes[k])});
+      active_.push_back({reached[at + k].firstLayer, reached[at + k].lastLayer, std::move(meshes[k])});
     }
   }
 

@@ -5,13 +5,13 @@
 // and each patch is tessellated into micropolygons, displaced by the
 // surface phase and snapped for voxelization (voxel::FixedMesh, keeping
 // only micro triangles that cut a layer centre) when the stream first
-// reaches it. Patches that straddle the end of a band of layers stay for
-// the next band; the rest are dropped once the stream has passed them, so
-// memory follows the print's cross-section, not the object's size: through
-// the wings of the 12-inch insect in amber about 250 MB (600 MB as
-// separate triangles, plus a copy). Base triangles are split into patches
-// only as the stream reaches each piece. Dropping patches the next band needs,
-// to keep under a cap, only had them displaced again a band later.
+// reaches it. Base triangles are split into patches only as the stream
+// reaches each piece. Patches that straddle the end of a band of layers
+// stay for the next band, less the micro triangles it has passed; the rest
+// are dropped, so memory follows the print's cross-section, not the
+// object's size (docs/tessellation.md, "Streaming"). Dropping patches the
+// next band needs, to keep under a cap, only had them displaced again a
+// band later.
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -99,9 +99,9 @@ class DisplacedSurface {
     }
   };
   void addPending(const tessellate::Patch& patch, int depth);
-  // Splits the pieces that layers [first, last] reach; the patches among
-  // them go to reached_.
-  void takePending(int first, int last);
+  // Splits the pieces that layers [first, last] reach and appends the
+  // patches among them to `reached`.
+  void takePending(int first, int last, std::vector<PendingPatch>& reached);
 
   // Tessellates and displaces the patches into micro triangles in mm.
   void displacePatches(std::span<const tessellate::Patch> patches,
@@ -131,7 +131,6 @@ class DisplacedSurface {
   std::size_t next_ = 0;
   std::priority_queue<PendingPatch, std::vector<PendingPatch>, LaterPending> pending_;
   std::uint64_t pendingOrder_ = 0;
-  std::vector<PendingPatch> reached_;  // leaves taken by this band's takePending
   std::deque<ActivePatch> active_;
   std::size_t cachedBytes_ = 0;
   mutable std::int64_t clamped_ = 0;
