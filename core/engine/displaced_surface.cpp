@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <stdexcept>
 #include <unordered_set>
 
 #include <glm/geometric.hpp>
@@ -98,8 +97,7 @@ void DisplacedSurface::takePending(int first, int last, std::vector<PendingPatch
       reached.push_back(p);
       continue;
     }
-    if (p.depth > tessellate::kMaxSplitDepth) throw std::logic_error("tessellation: patch splitting did not converge");
-    const int count = tessellate::splitOnce(frames, p.patch, patchEdge_, pieces);
+    const int count = tessellate::splitOnce(frames, p.patch, patchEdge_, p.depth, pieces);
     if (count == 0) {
       const auto [lo, hi] = reachableLayers(p.patch.triangle, tessellate::patchBox(frames, p.patch));
       pending_.push({p.patch, lo, hi, p.depth, true, pendingOrder_++});

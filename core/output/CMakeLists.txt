@@ -7,4 +7,4 @@ add_library(openfab_output STATIC
 openfab_target_defaults(openfab_output)
 target_link_libraries(openfab_output
   PUBLIC openfab_common openfab_world
-  PRIVATE PNG::PNG ZLIB::ZLIB TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE PNG::PNG TBB::tbb nlohmann_json::nlohmann_json)

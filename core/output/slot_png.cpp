@@ -1,12 +1,11 @@
 #include "core/output/slot_png.h"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <bit>
 #include <cstring>
 #include <stdexcept>
 
+#include "core/common/checksum.h"
 #include "core/output/run_deflate.h"
 
 namespace openfab::output {
@@ -21,7 +20,7 @@ void appendChunk(std::vector<std::uint8_t>& png, const char type[4], const std::
   const std::size_t typeAt = png.size();
   png.insert(png.end(), type, type + 4);
   png.insert(png.end(), data, data + size);
-  appendBigEndian(png, static_cast<std::uint32_t>(::crc32(::crc32(0L, Z_NULL, 0), png.data() + typeAt, uInt(size + 4))));
+  appendBigEndian(png, crc32Of({png.data() + typeAt, size + 4}));
 }
 
 // End of the run of `row[x]` that starts at x, eight slots at a time.

@@ -7,6 +7,9 @@
 namespace openfab::tessellate {
 namespace {
 
+// Splits that deep without converging mean a broken edge length.
+constexpr int kMaxSplitDepth = 60;
+
 // The two vertices of base edge e of t, lower-numbered first.
 std::array<std::uint32_t, 2> edgeVertices(const SurfaceFrames& frames, std::uint32_t t, int e) {
   const std::uint32_t a = frames.point(t, e), b = frames.point(t, (e + 1) % 3);
@@ -33,16 +36,16 @@ PatchCorner midpoint(const SurfaceFrames& frames, std::uint32_t t, const PatchCo
 }
 
 void splitDown(const SurfaceFrames& frames, const Patch& patch, double maxEdge, int depth, std::vector<Patch>& out) {
-  if (depth > kMaxSplitDepth) throw std::logic_error("tessellation: patch splitting did not converge");
   Pieces pieces;
-  const int count = splitOnce(frames, patch, maxEdge, pieces);
+  const int count = splitOnce(frames, patch, maxEdge, depth, pieces);
   if (count == 0) out.push_back(patch);
   for (int i = 0; i < count; ++i) splitDown(frames, pieces[i], maxEdge, depth + 1, out);
 }
 
 }  // namespace
 
-int splitOnce(const SurfaceFrames& frames, const Patch& patch, double maxEdge, Pieces& out) {
+int splitOnce(const SurfaceFrames& frames, const Patch& patch, double maxEdge, int depth, Pieces& out) {
+  if (depth > kMaxSplitDepth) throw std::logic_error("tessellation: patch splitting did not converge");
   const auto& c = patch.corners;
   bool longEdge[3];
   int count = 0;

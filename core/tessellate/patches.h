@@ -61,12 +61,11 @@ Patch wholeTriangle(std::uint32_t t);
 // Splits p once, halving its edges longer than `maxEdge` (mm), into 2 to
 // 4 pieces, and returns how many; 0 when no edge is that long. A patch's
 // pieces depend only on the patch, so splitting can stop at any patch and
-// go on later (DisplacedSurface splits lazily, by height).
+// go on later (DisplacedSurface splits lazily, by height). `depth` is how
+// many splits made p: past 60, a broken edge length kept it from
+// converging, and it throws std::logic_error.
 using Pieces = std::array<Patch, 4>;
-int splitOnce(const SurfaceFrames& frames, const Patch& p, double maxEdge, Pieces& out);
-
-// Splits that deep without converging mean a broken edge length.
-inline constexpr int kMaxSplitDepth = 60;
+int splitOnce(const SurfaceFrames& frames, const Patch& p, double maxEdge, int depth, Pieces& out);
 
 // Appends the patches of base triangle t, none with an edge longer than
 // `maxEdge` (mm): splitOnce applied depth first.
