@@ -69,7 +69,7 @@ void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patche
   if (work.empty()) return;
   tessellate::DisplacedPatches displaced;
   tessellate::displacePatches(phase_, work, displaced);
-  clamped_ += displaced.clamped;
+  clamped_ += std::accumulate(displaced.clamped.begin(), displaced.clamped.end(), std::int64_t(0));
   tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t j) {
     std::vector<std::array<glm::dvec3, 3>>& o = out[worked[j]];
     o.reserve(displaced.micro[j].triangles.size());
@@ -82,7 +82,7 @@ void DisplacedSurface::addPending(const tessellate::Patch& patch, int depth) {
   const auto [lo, hi] = reachableLayers(patch.triangle, tessellate::patchBox(phase_.frames(), patch));
   // Its pieces' corners are on its edges or inside it, so their boxes are
   // inside its box but for rounding, which a layer's margin covers.
-  pending_.push({patch, lo - 1, hi + 1, depth, false, pendingOrder_++});
+  pending_.push({patch, lo - 1, hi + 1, depth, false, false, pendingOrder_++});
 }
 
 void DisplacedSurface::takePending(int first, int last, std::vector<PendingPatch>& reached) {
@@ -100,7 +100,7 @@ void DisplacedSurface::takePending(int first, int last, std::vector<PendingPatch
     const int count = tessellate::splitOnce(frames, p.patch, patchEdge_, p.depth, pieces);
     if (count == 0) {
       const auto [lo, hi] = reachableLayers(p.patch.triangle, tessellate::patchBox(frames, p.patch));
-      pending_.push({p.patch, lo, hi, p.depth, true, pendingOrder_++});
+      pending_.push({p.patch, lo, hi, p.depth, true, false, pendingOrder_++});
     }
     for (int i = 0; i < count; ++i) addPending(pieces[i], p.depth + 1);
   }
@@ -119,7 +119,6 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
     work.resize(count);
     for (std::size_t k = 0; k < count; ++k) work[k] = reached[at + k].patch;
     tessellate::displacePatches(phase_, work, displaced);
-    clamped_ += displaced.clamped;
     meshes.assign(count, {});
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
       meshes[k] = voxel::FixedMesh(displaced.positions, displaced.firstPoint[k],
@@ -127,8 +126,25 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
                                    frame_);
     });
     for (std::size_t k = 0; k < count; ++k) {
-      cachedBytes_ += meshes[k].bytes();
-      active_.push_back({reached[at + k].firstLayer, reached[at + k].lastLayer, std::move(meshes[k])});
+      const PendingPatch& p = reached[at + k];
+      voxel::FixedMesh& micro = meshes[k];
+      if (micro.size() == 0) {  // cuts no layer centre
+        clamped_ += displaced.clamped[k];
+        continue;
+      }
+      // Reached by its bound long before its triangles cut a layer (a
+      // flat part waits out the whole bound): kept, it would be held idle
+      // for longer than it is used, so it goes back, costing a second
+      // displacement (at 12 inches the insect in amber's wings held 9
+      // million idle micro triangles).
+      const int idle = micro.firstLayer() - last - 1, used = micro.lastLayer() - micro.firstLayer() + 1;
+      if (!p.exact && idle >= used) {
+        pending_.push({p.patch, micro.firstLayer(), micro.lastLayer(), p.depth, true, true, pendingOrder_++});
+        continue;
+      }
+      clamped_ += displaced.clamped[k];
+      cachedBytes_ += micro.bytes();
+      active_.push_back({std::move(micro)});
     }
   }
 
@@ -145,7 +161,7 @@ void DisplacedSurface::finishBand(int last) {
   // micro triangles below the next band.
   std::erase_if(active_, [&](ActivePatch& a) {
     cachedBytes_ -= a.micro.bytes();
-    if (a.lastLayer <= last) return true;
+    if (a.micro.lastLayer() <= last) return true;
     a.micro.dropBelow(last + 1);
     cachedBytes_ += a.micro.bytes();
     return false;

@@ -6,9 +6,12 @@
 // surface phase and snapped for voxelization (voxel::FixedMesh, keeping
 // only micro triangles that cut a layer centre) when the stream first
 // reaches it. Base triangles are split into patches only as the stream
-// reaches each piece. Patches that straddle the end of a band of layers
-// stay for the next band, less the micro triangles it has passed; the rest
-// are dropped, so memory follows the print's cross-section, not the
+// reaches each piece. A patch is reached by the band its displacement
+// bound reaches, which for a flat part is many layers before its micro
+// triangles cut any: such a patch is put back, to be displaced again when
+// the stream reaches them. Patches whose triangles straddle the end of a
+// band stay for the next band, less the micro triangles it has passed; the
+// rest are dropped, so memory follows the print's cross-section, not the
 // object's size (docs/tessellation.md, "Streaming"). Dropping patches the
 // next band needs, to keep under a cap, only had them displaced again a
 // band later.
@@ -75,9 +78,9 @@ class DisplacedSurface {
   std::size_t bytes() const { return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]); }
 
  private:
-  // A patch the stream has reached: its displaced micro geometry.
+  // A patch the stream has reached: its displaced micro geometry, kept
+  // from the first layer its micro triangles cut to their last.
   struct ActivePatch {
-    int firstLayer = 0, lastLayer = 0;  // reachable under any displacement
     voxel::FixedMesh micro;
   };
   // A piece of a base triangle that the stream has not reached, kept
@@ -91,6 +94,10 @@ class DisplacedSurface {
     int firstLayer = 0, lastLayer = 0;
     int depth = 0;
     bool leaf = false;  // a patch, not to be split further
+    // Displaced once and found to cut only layers well above the band that
+    // reached it, so put back until the stream reaches those: its layers
+    // are then its micro triangles' own (see trianglesFor).
+    bool exact = false;
     std::uint64_t order = 0;  // ties go first in, first out
   };
   struct LaterPending {

@@ -1,7 +1,5 @@
 #include "core/tessellate/displaced_patches.h"
 
-#include <atomic>
-
 #include <glm/geometric.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -25,17 +23,18 @@ void displacePatches(SurfacePhase& phase, std::span<const Patch> patches, Displa
   out.positions.resize(points.size());
   phase.displace(points, out.positions);
   const double bound = phase.bound();
-  std::atomic<std::int64_t> clamped{0};
-  tbb::parallel_for(std::size_t(0), points.size(), [&](std::size_t i) {
-    glm::dvec3 d = out.positions[i];
-    const double length = glm::length(d);
-    if (length > bound) {
-      d *= bound / length;
-      clamped.fetch_add(1, std::memory_order_relaxed);
+  out.clamped.assign(patches.size(), 0);
+  tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
+    for (std::size_t i = out.firstPoint[k]; i < out.firstPoint[k + 1]; ++i) {
+      glm::dvec3 d = out.positions[i];
+      const double length = glm::length(d);
+      if (length > bound) {
+        d *= bound / length;
+        ++out.clamped[k];
+      }
+      out.positions[i] = frames.position(points[i]) + d;
     }
-    out.positions[i] = frames.position(points[i]) + d;
   });
-  out.clamped = clamped.load();
 }
 
 }  // namespace openfab::tessellate

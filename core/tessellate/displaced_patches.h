@@ -28,7 +28,9 @@ struct DisplacedPatches {
   std::vector<MicroPatch> micro;        // per patch
   std::vector<std::size_t> firstPoint;  // of each patch in `positions`, plus the end
   std::vector<glm::dvec3> positions;    // displaced micro vertices (mm)
-  std::int64_t clamped = 0;             // displacements held to the bound
+  // Displacements held to the bound, per patch: a patch displaced twice
+  // (engine/displaced_surface.h) is counted once.
+  std::vector<std::int64_t> clamped;
 
   const glm::dvec3& position(std::size_t patch, std::uint32_t vertex) const {
     return positions[firstPoint[patch] + vertex];

@@ -10,6 +10,8 @@
 #include <glm/geometric.hpp>
 
 #include "core/common/error.h"
+#include "core/engine/displaced_surface.h"
+#include "core/engine/placed_object.h"
 #include "core/engine/render.h"
 #include "core/fablet/fablet_runtime.h"
 #include "core/geometry/mesh_reader.h"
@@ -47,6 +49,22 @@ world::FabWorld offsetSphere(double amount, std::optional<double> userBound = st
   o.fablet->displacementBoundMm = userBound;
   w.addObject(o);
   return w;
+}
+
+// The micro vertices of every patch of the surface, each patch's own (a
+// vertex on a patch edge is in both patches), as the stream makes them.
+std::vector<tessellate::SurfacePoint> everyMicroPoint(const tessellate::SurfacePhase& phase) {
+  std::vector<tessellate::Patch> patches;
+  for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t)
+    tessellate::splitTriangle(phase.frames(), t, tessellate::patchEdge(phase), patches);
+  std::vector<tessellate::SurfacePoint> points;
+  tessellate::MicroTriangulation scratch;
+  tessellate::MicroPatch micro;
+  for (const auto& p : patches) {
+    tessellate::tessellatePatch(phase.frames(), p, phase.microEdge(), scratch, micro);
+    points.insert(points.end(), micro.points.begin(), micro.points.end());
+  }
+  return points;
 }
 
 // The message of the InputError `run` throws ("no error" if none).
@@ -101,8 +119,52 @@ TEST(Displacement, ASmallerUserBoundWinsAndHoldsTheSurfaceToIt) {
   const double volume = r.sink->count(1) * testing::voxelVolumeMm3(w.printer);
   const double analytic = 4.0 / 3.0 * kPi * std::pow(10.5, 3);
   EXPECT_NEAR(volume, analytic, 0.01 * analytic);
-  EXPECT_GT(r.stats.clampedDisplacements, 1000);  // every micro vertex wanted 2 mm
+  // Every micro vertex wanted 2 mm, and each is counted once, though the
+  // flat top's patches, reached by the bound 1 mm before their triangles,
+  // are displaced twice.
+  EXPECT_EQ(r.stats.clampedDisplacements, static_cast<std::int64_t>(everyMicroPoint(*stage->surfacePhase()).size()));
   EXPECT_EQ(test::renderThreshold(offsetSphere(2.0)).stats.clampedDisplacements, 0);
+}
+
+TEST(Displacement, PatchesTheBoundReachesLongBeforeTheirTrianglesAreNotHeldMeanwhile) {
+  // A horizontal 30 mm square (an open surface: only the displaced stream
+  // is asked for) with bumps of at most 0.21 mm at its height, while the
+  // bound is their full 2 mm: the stream reaches its patches 15 layers
+  // before their micro triangles cut any layer.
+  world::FabWorld w = testing::emptyWorld(200, 0.127, {40, 40, 20});
+  geometry::TriangleMesh square;
+  const double z = 6.05;  // bumps of 2 * sin(2 pi z / 3) mm at most
+  square.positions = {{5, 5, z}, {35, 5, z}, {35, 35, z}, {5, 35, z}};
+  square.triangles = {{0, 1, 2}, {0, 2, 3}};
+  world::Object o;
+  o.name = "square";
+  o.shape = w.addShape("square", square);
+  o.fablet = world::FabletBinding{kSamples + "/fablets/Bumps.ofl", {{"body", "a"}, {"height", 2.0}, {"period", 3.0}},
+                                  std::nullopt};
+  w.addObject(o);
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  tessellate::SurfacePhase* phase = stage->surfacePhase();
+  ASSERT_TRUE(phase);
+  ASSERT_GT(phase->bound(), 1.9);
+  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
+  engine::DisplacedSurface surface(*phase, frame);
+  const int reachLo = static_cast<int>(std::floor((z - phase->bound()) / 0.127));
+  int firstCut = -1;
+  std::vector<std::size_t> held;  // bytes held at each layer, from reachLo
+  std::size_t triangles = 0;
+  for (int layer = reachLo - 2; layer < static_cast<int>((z + phase->bound()) / 0.127) + 2; ++layer) {
+    const auto& pieces = surface.trianglesFor(layer, layer);
+    if (!pieces.empty() && firstCut < 0) firstCut = layer;
+    for (const voxel::FixedMesh* m : pieces) triangles += m->size();
+    held.push_back(surface.bytes());
+    surface.finishBand(layer);
+  }
+  ASSERT_GT(triangles, 10000u);  // the bumps cut layers all over the square
+  ASSERT_GT(firstCut, reachLo + 12);
+  // Bumps this low cut at most 3 layers, so a patch may be held at most 3
+  // layers before its triangles cut one; below that nothing is held.
+  for (int layer = reachLo - 2; layer < firstCut - 3; ++layer)
+    EXPECT_EQ(held[layer - (reachLo - 2)], 0u) << "layer " << layer << ", the first cut is " << firstCut;
 }
 
 TEST(Displacement, TheIntervalBoundContainsEverySampledDisplacement) {
@@ -116,17 +178,7 @@ TEST(Displacement, TheIntervalBoundContainsEverySampledDisplacement) {
   tessellate::SurfacePhase* phase = stage->surfacePhase();
   ASSERT_TRUE(phase);
   const double bound = phase->bound();
-  // Every micro vertex of the whole surface.
-  std::vector<tessellate::Patch> patches;
-  for (std::uint32_t t = 0; t < phase->frames().triangleCount(); ++t)
-    tessellate::splitTriangle(phase->frames(), t, tessellate::patchEdge(*phase), patches);
-  std::vector<tessellate::SurfacePoint> points;
-  tessellate::MicroTriangulation scratch;
-  tessellate::MicroPatch micro;
-  for (const auto& p : patches) {
-    tessellate::tessellatePatch(phase->frames(), p, phase->microEdge(), scratch, micro);
-    points.insert(points.end(), micro.points.begin(), micro.points.end());
-  }
+  const std::vector<tessellate::SurfacePoint> points = everyMicroPoint(*phase);
   std::vector<glm::dvec3> d(points.size());
   phase->displace(points, d);
   double largest = 0;
