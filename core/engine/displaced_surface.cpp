@@ -85,11 +85,12 @@ void DisplacedSurface::addPending(const tessellate::Patch& patch, int depth) {
   pending_.push({patch, lo - 1, hi + 1, depth, false, false, pendingOrder_++});
 }
 
-void DisplacedSurface::takePending(int first, int last, std::vector<PendingPatch>& reached) {
+bool DisplacedSurface::takePending(int first, int last, std::size_t most, std::vector<PendingPatch>& reached) {
   const tessellate::SurfaceFrames& frames = phase_.frames();
   while (next_ < order_.size() && firstLayer_[order_[next_]] <= last) addPending(tessellate::wholeTriangle(order_[next_++]), 0);
   tessellate::Pieces pieces;
-  while (!pending_.empty() && pending_.top().firstLayer <= last) {
+  reached.clear();
+  while (reached.size() < most && !pending_.empty() && pending_.top().firstLayer <= last) {
     const PendingPatch p = pending_.top();
     pending_.pop();
     if (p.lastLayer < first) continue;  // the stream is already past it
@@ -104,20 +105,21 @@ void DisplacedSurface::takePending(int first, int last, std::vector<PendingPatch
     }
     for (int i = 0; i < count; ++i) addPending(pieces[i], p.depth + 1);
   }
+  return !reached.empty();
 }
 
 const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int first, int last) {
-  // Every patch the stream reaches is displaced at once, and only its
-  // micro geometry stays.
+  // The patches the stream reaches are displaced a batch at a time, and
+  // only their micro geometry stays. (Patches put back wait for layers
+  // above this band, so the queue hands each patch out once per band.)
   std::vector<PendingPatch> reached;
-  takePending(first, last, reached);
   std::vector<tessellate::Patch> work;
   std::vector<voxel::FixedMesh> meshes;
   tessellate::DisplacedPatches displaced;
-  for (std::size_t at = 0; at < reached.size(); at += kPatchesPerBatch) {
-    const std::size_t count = std::min(kPatchesPerBatch, reached.size() - at);
+  while (takePending(first, last, kPatchesPerBatch, reached)) {
+    const std::size_t count = reached.size();
     work.resize(count);
-    for (std::size_t k = 0; k < count; ++k) work[k] = reached[at + k].patch;
+    for (std::size_t k = 0; k < count; ++k) work[k] = reached[k].patch;
     tessellate::displacePatches(phase_, work, displaced);
     meshes.assign(count, {});
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
@@ -126,7 +128,7 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
                                    frame_);
     });
     for (std::size_t k = 0; k < count; ++k) {
-      const PendingPatch& p = reached[at + k];
+      const PendingPatch& p = reached[k];
       voxel::FixedMesh& micro = meshes[k];
       if (micro.size() == 0) {  // cuts no layer centre
         clamped_ += displaced.clamped[k];

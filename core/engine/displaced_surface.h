@@ -107,8 +107,9 @@ class DisplacedSurface {
   };
   void addPending(const tessellate::Patch& patch, int depth);
   // Splits the pieces that layers [first, last] reach and appends the
-  // patches among them to `reached`.
-  void takePending(int first, int last, std::vector<PendingPatch>& reached);
+  // patches among them to `reached`, up to `most` of them (false: none
+  // was left).
+  bool takePending(int first, int last, std::size_t most, std::vector<PendingPatch>& reached);
 
   // Tessellates and displaces the patches into micro triangles in mm.
   void displacePatches(std::span<const tessellate::Patch> patches,
