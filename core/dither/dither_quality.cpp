@@ -21,7 +21,7 @@ void DitherQuality::Windows::reset(std::size_t windows, int c) {
 
 void DitherQuality::Windows::widen(int c) {
   if (c == channels) return;
-  std::vector<std::uint64_t> t(count.size() * c, 0), a(count.size() * c, 0);
+  std::vector<std::uint32_t> t(count.size() * c, 0), a(count.size() * c, 0);
   for (std::size_t w = 0; w < count.size(); ++w)
     for (int k = 0; k < channels; ++k) t[w * c + k] = target[w * channels + k], a[w * c + k] = achieved[w * channels + k];
   target = std::move(t), achieved = std::move(a);
@@ -103,6 +103,13 @@ void DitherQuality::addSlab(const engine::MixtureGrid& mixtures, const SlabShape
 }
 
 void DitherQuality::finish() { flush(band_, error3d_, windows3d_); }
+
+std::size_t DitherQuality::bytes() const {
+  std::size_t n = 0;
+  for (const Windows* w : {&layer_, &band_})
+    n += w->count.capacity() * sizeof(w->count[0]) + (w->target.capacity() + w->achieved.capacity()) * sizeof(w->target[0]);
+  return n;
+}
 
 std::vector<DitherQuality::Material> DitherQuality::materials() const {
   std::vector<Material> out;

@@ -35,14 +35,18 @@ class DitherQuality {
   //  "localError8x8", "localError8x8x8"}], "localError8x8": mean over
   //  materials, "localError8x8x8": ...}
   nlohmann::json toJson() const;
+  // What its windows hold: a few bytes per 8 x 8 column of the print.
+  std::size_t bytes() const;
 
  private:
   // Sums per window in whole units of engine::Shares (1/32768 of a
   // voxel): integers, exact however the voxels are split among threads.
+  // 32 bits hold them, as a window holds at most 8^3 voxels (2^24 units);
+  // at 12 inches the four arrays are 10 MB instead of 20.
   struct Windows {
     int channels = 0;
-    std::vector<std::uint32_t> count;                // voxels per window
-    std::vector<std::uint64_t> target, achieved;     // window * channels + channel
+    std::vector<std::uint32_t> count;             // voxels per window
+    std::vector<std::uint32_t> target, achieved;  // window * channels + channel
     void reset(std::size_t windows, int channels);
     void widen(int channels);
   };

@@ -286,10 +286,11 @@ class PrintSession::Impl {
             [&](DisplacedSurface::TriangleBatch b) { support_->addTriangles(b); });
   }
 
-  // Volume stages (kernel buffers, nearest-surface caches) and the
-  // displaced surfaces of the working set change size slab by slab.
+  // Volume stages (kernel buffers, nearest-surface caches), the displaced
+  // surfaces of the working set and the quality report's windows (made by
+  // its first slab) change size slab by slab.
   void trackCacheBytes(const std::vector<ActiveObject>& working) {
-    std::size_t bytes = 0;
+    std::size_t bytes = quality_.bytes();
     for (const auto& o : objects_) bytes += o.stage->bytes();
     for (const auto& a : working)
       if (a.object->displaced) bytes += a.object->displaced->bytes();
