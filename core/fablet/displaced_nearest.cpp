@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -44,29 +47,88 @@ DisplacedNearest::DisplacedNearest(tessellate::SurfacePhase& phase, const voxel:
                                    std::size_t cacheBytes, Exactness exactness)
     : phase_(phase), grid_(frame), cacheBytes_(cacheBytes), bound_(static_cast<float>(phase.bound())),
       tolerance_(kTolerance * static_cast<float>(std::min({frame.voxelSizeMm.x, frame.voxelSizeMm.y, frame.voxelSizeMm.z}))),
-      exactness_(exactness) {}
+      exactness_(exactness), reach_(exactness.band + grid_.cellRadius() + bound_) {}
 
-void DisplacedNearest::buildPatches() {
+void DisplacedNearest::numberPatches() {
   const tessellate::SurfaceFrames& frames = phase_.frames();
-  for (std::uint32_t t = 0; t < frames.triangleCount(); ++t)
-    tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase_), patches_);
+  const auto T = static_cast<std::uint32_t>(frames.triangleCount());
+  firstPatch_.assign(T + 1, 0);
+  baseHeights_.resize(T);
+  std::vector<tessellate::Patch> patches;
+  for (std::uint32_t t = 0; t < T; ++t) {
+    patches.clear();
+    tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase_), patches);
+    firstPatch_[t + 1] = firstPatch_[t] + static_cast<std::uint32_t>(patches.size());
+    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+    for (int c = 0; c < 3; ++c) {
+      const float z = static_cast<float>(frames.corner(t, c).z);
+      lo = std::min(lo, z), hi = std::max(hi, z);
+    }
+    baseHeights_[t] = {lo, hi};
+  }
+  resident_.resize(firstPatch_.back());
+  lastUsed_.assign(firstPatch_.back(), 0);
+}
+
+void DisplacedNearest::coverHeights(float lo, float hi) {
+  if (flat_ && lo >= windowLo_ && hi <= windowHi_) return;
+  if (std::isfinite(reach_)) {
+    hi += hi - lo;
+  } else {
+    lo = -std::numeric_limits<float>::infinity(), hi = std::numeric_limits<float>::infinity();
+  }
+  // A patch lies inside its base triangle, so only base triangles that
+  // reach the window are cut into patches (they may be huge: a cube's
+  // face), and of theirs only those whose flat triangle reaches it are
+  // kept. Numbers ascend, so candidates sort as over the whole surface.
+  const tessellate::SurfaceFrames& frames = phase_.frames();
+  windowIds_.clear();
+  windowPatches_.clear();
   std::vector<glm::vec3> corners;
   std::vector<std::array<std::uint32_t, 3>> flat;
-  corners.reserve(3 * patches_.size());
-  for (const tessellate::Patch& p : patches_) {
-    const auto i = static_cast<std::uint32_t>(corners.size());
-    for (const glm::dvec3& c : tessellate::patchCorners(frames, p)) corners.push_back(glm::vec3(c));
-    flat.push_back({i, i + 1, i + 2});
+  std::vector<tessellate::Patch> patches;
+  for (std::uint32_t t = 0; t + 1 < firstPatch_.size(); ++t) {
+    if (baseHeights_[t][1] < lo || baseHeights_[t][0] > hi) continue;
+    patches.clear();
+    tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase_), patches);
+    for (std::uint32_t k = 0; k < patches.size(); ++k) {
+      const std::array<glm::dvec3, 3> c = tessellate::patchCorners(frames, patches[k]);
+      const std::array<glm::vec3, 3> f{glm::vec3(c[0]), glm::vec3(c[1]), glm::vec3(c[2])};
+      if (std::max({f[0].z, f[1].z, f[2].z}) < lo || std::min({f[0].z, f[1].z, f[2].z}) > hi) continue;
+      const auto i = static_cast<std::uint32_t>(corners.size());
+      corners.insert(corners.end(), f.begin(), f.end());
+      flat.push_back({i, i + 1, i + 2});
+      windowIds_.push_back(firstPatch_[t] + k);
+      windowPatches_.push_back(patches[k]);
+    }
   }
+  windowIds_.shrink_to_fit();
+  windowPatches_.shrink_to_fit();
   flat_ = std::make_unique<NearestSurface>(std::move(corners), std::move(flat));
-  resident_.resize(patches_.size());
-  lastUsed_.assign(patches_.size(), 0);
+  windowLo_ = lo, windowHi_ = hi;
+}
+
+const tessellate::Patch& DisplacedNearest::patch(std::uint32_t id) const {
+  const auto at = std::lower_bound(windowIds_.begin(), windowIds_.end(), id);
+  if (at == windowIds_.end() || *at != id)
+    throw std::logic_error("DisplacedNearest: patch " + std::to_string(id) + " is outside the window of heights");
+  return windowPatches_[std::size_t(at - windowIds_.begin())];
 }
 
 void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
-  if (!flat_) buildPatches();
+  if (firstPatch_.empty()) numberPatches();
   ++generation_;
   const auto byRows = [](const glm::ivec3& a, const glm::ivec3& b) { return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x); };
+  // Flat queries start at the centres of the voxels' cells and reach at
+  // most reach_ (with slack) from them; a cell more of margin covers
+  // rounding.
+  if (!voxels.empty()) {
+    const auto [lowest, highest] = std::minmax_element(
+        voxels.begin(), voxels.end(), [](const glm::ivec3& a, const glm::ivec3& b) { return a.z < b.z; });
+    const float margin = withSlack(reach_) + 2 * grid_.cellRadius();
+    coverHeights(grid_.cellCentre(*lowest >> OctantGrid::kCellBits).z - margin,
+                 grid_.cellCentre(*highest >> OctantGrid::kCellBits).z + margin);
+  }
   const std::vector<glm::ivec3> made = grid_.admit(voxels);
 
   // 1. Each new cell's flat candidates. The nearest displaced point P of a
@@ -75,13 +137,14 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   //    d(c) <= d_flat(c) + b. So every flat patch within d_flat(c) + 2R + 2b,
   //    and, for voxels within the band, within B + R + b.
   std::vector<std::vector<NearestSurface::Candidate>> flat(made.size());
-  const float reach = exactness_.band + grid_.cellRadius() + bound_;
+  const float reach = reach_;
   grid_.forRows(made, [&](std::size_t k, float& bound) {
     const glm::vec3 c = grid_.cellCentre(made[k]);
     const float d = bound <= reach ? flat_->query(c, withSlack(bound)).distance
                                    : flat_->queryWithin(c, withSlack(reach)).distance;
     bound = d;
     if (std::isfinite(d)) flat[k] = flat_->collect(c, withSlack(std::min(d + 2 * grid_.cellRadius() + 2 * bound_, reach)));
+    for (NearestSurface::Candidate& candidate : flat[k]) candidate.triangle = windowIds_[candidate.triangle];
   });
 
   // 2. Displace what the chunk reaches: the new cells' flat lists and
@@ -168,7 +231,7 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
   // triangles tile it), searched as one triangle; the rest are displaced.
   std::vector<std::uint32_t> displacedIds;
   for (std::uint32_t id : ids) {
-    const tessellate::Patch& patch = patches_[id];
+    const tessellate::Patch& patch = this->patch(id);
     if (phase_.triangleBound(patch.triangle) > 0) {
       displacedIds.push_back(id);
       continue;
@@ -180,7 +243,7 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
                                                     std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}});
   }
   std::vector<tessellate::Patch> batch;
-  for (std::uint32_t id : displacedIds) batch.push_back(patches_[id]);
+  for (std::uint32_t id : displacedIds) batch.push_back(patch(id));
   tessellate::DisplacedPatches displaced;
   if (!batch.empty()) tessellate::displacePatches(phase_, batch, displaced);
   tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t k) {
@@ -255,7 +318,9 @@ void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint>
 
 std::size_t DisplacedNearest::bytes() const {
   return residentBytes_ + grid_.bytes() + (flat_ ? flat_->bytes() : 0) +
-         patches_.size() * (sizeof(tessellate::Patch) + 16);
+         windowPatches_.capacity() * (sizeof(tessellate::Patch) + sizeof(std::uint32_t)) +
+         firstPatch_.capacity() * sizeof(std::uint32_t) + baseHeights_.capacity() * sizeof(baseHeights_[0]) +
+         resident_.capacity() * sizeof(resident_[0]) + lastUsed_.capacity() * sizeof(lastUsed_[0]);
 }
 
 }  // namespace openfab::fablet

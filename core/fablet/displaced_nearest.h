@@ -80,12 +80,21 @@ class DisplacedNearest final : public NearestIndex {
   // Patches displaced so far, counting those displaced again after the
   // cache evicted them (for benchmarks and tests of the cache).
   std::uint64_t patchesDisplaced() const { return displaced_; }
+  // Patches held, with their flat triangles, for the heights prepared last
+  // (all of them without a distance band).
+  std::size_t patchesHeld() const { return windowIds_.size(); }
 
  private:
-  // Cuts the surface into patches and indexes their flat triangles, on
-  // the first prepare(): at 12 inches that takes a third of a second,
-  // which the slices below the part need not wait for.
-  void buildPatches();
+  // Numbers the surface's patches (splitTriangle's order over the base
+  // triangles), on the first prepare(): at 12 inches that takes a third of
+  // a second, which the slices below the part need not wait for.
+  void numberPatches();
+  // Makes the window of held patches cover the flat patches that reach
+  // heights [lo, hi] (mm), with a window as tall again above, since the
+  // stream climbs.
+  void coverHeights(float lo, float hi);
+  // A patch of the window, by its number.
+  const tessellate::Patch& patch(std::uint32_t id) const;
   void displace(std::span<const std::uint32_t> patches);
   // Keeps of `list` (resident patches) those that can hold the nearest
   // point to a point within `radius` of `centre`, judged by their
@@ -105,8 +114,19 @@ class DisplacedNearest final : public NearestIndex {
   float bound_;
   float tolerance_;  // mm
   Exactness exactness_;
-  std::vector<tessellate::Patch> patches_;
-  std::unique_ptr<NearestSurface> flat_;  // one flat triangle per patch
+  // Flat lists reach at most this far from a cell centre (mm): infinity
+  // without a distance band.
+  float reach_;
+  // Only the patches whose flat triangle lies within the window of heights
+  // are held, with the BVH of their flat triangles: a query reaches no
+  // farther than the band, the cell and the bound, and at 12 inches the
+  // whole surface's 460,000 patches held 120 MB.
+  std::vector<std::uint32_t> firstPatch_;                  // per base triangle, plus the end
+  std::vector<std::array<float, 2>> baseHeights_;          // per base triangle: lowest, highest z
+  float windowLo_ = 0, windowHi_ = -1;                     // empty
+  std::vector<std::uint32_t> windowIds_;                   // ascending
+  std::vector<tessellate::Patch> windowPatches_;           // of windowIds_
+  std::unique_ptr<NearestSurface> flat_;  // their flat triangles, numbered as in windowIds_
   std::vector<std::unique_ptr<PatchGeometry>> resident_;  // per patch, null when not cached
   std::vector<std::uint64_t> lastUsed_;                   // prepare() generation per patch
   std::uint64_t generation_ = 0;

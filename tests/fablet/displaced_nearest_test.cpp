@@ -178,6 +178,67 @@ TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
   }
 }
 
+TEST(DisplacedNearest, WithADistanceBandOnlyPatchesNearThePreparedHeightsAreHeld) {
+  // The bumpy bunny at 240 mm: a band of 1.2 mm, the 3.2 mm cells and the
+  // 1.4 mm bound reach 11 mm up and down from what is prepared.
+  world::FabWorld w = testing::emptyWorld(63.5, 0.4, {300, 300, 300});
+  w.addObject(fabletObject(w, "bunny-closed-6k.obj", {0, 240, 0}, {150, 150, 100}, kSamples + "/fablets/Bumps.ofl",
+                           {{"body", "a"}, {"height", 0.8}, {"period", 3.0}}));
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  tessellate::SurfacePhase& phase = *stage->surfacePhase();
+  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
+  std::vector<tessellate::Patch> patches;
+  geometry::Box3 box;
+  for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t) {
+    tessellate::splitTriangle(phase.frames(), t, tessellate::patchEdge(phase), patches);
+    for (int c = 0; c < 3; ++c) box.extend(phase.frames().corner(t, c));
+  }
+  // Voxels at the base surface's vertices within a layer of two heights,
+  // low and high: all within the band of the displaced surface.
+  auto near = [&](double height) {
+    std::vector<glm::ivec3> voxels;
+    const double z = box.lo.z + height * box.size().z;
+    for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t)
+      for (int c = 0; c < 3; ++c) {
+        const glm::dvec3 p = phase.frames().corner(t, c);
+        if (std::abs(p.z - z) < 0.4) voxels.push_back(glm::ivec3(glm::floor(p / 0.4)));
+      }
+    return voxels;
+  };
+  const std::vector<glm::ivec3> low = near(0.3), high = near(0.7);
+  ASSERT_GT(low.size(), 20u);
+  ASSERT_GT(high.size(), 20u);
+  auto distances = [&](DisplacedNearest& nearest, const std::vector<glm::ivec3>& voxels) {
+    std::vector<float> d;
+    for (const glm::ivec3& v : voxels) d.push_back(nearest.query(v).distance);
+    return d;
+  };
+
+  DisplacedNearest everything(phase, frame);
+  everything.prepare(low);
+  EXPECT_EQ(everything.patchesHeld(), patches.size());
+
+  DisplacedNearest banded(phase, frame, DisplacedNearest::kDefaultCacheBytes, {1.2f, 0});
+  banded.prepare(low);
+  const std::size_t heldLow = banded.patchesHeld();
+  EXPECT_GT(heldLow, 0u);
+  EXPECT_LT(heldLow, patches.size() / 2);
+  const std::vector<float> lowFirst = distances(banded, low);
+  banded.prepare(high);  // the window climbs
+  EXPECT_LT(banded.patchesHeld(), patches.size() / 2);
+  const std::vector<float> highAfterLow = distances(banded, high);
+  // What a row gets does not depend on where the window was before.
+  DisplacedNearest fresh(phase, frame, DisplacedNearest::kDefaultCacheBytes, {1.2f, 0});
+  fresh.prepare(high);
+  EXPECT_EQ(distances(fresh, high), highAfterLow);
+  fresh.prepare(low);  // and back down
+  EXPECT_EQ(distances(fresh, low), lowFirst);
+  EXPECT_EQ(fresh.patchesHeld(), heldLow);
+  int within = 0;
+  for (float d : lowFirst) within += d <= 1.2f;
+  EXPECT_GT(within, int(low.size()) / 2);  // answered, not beyond the band
+}
+
 TEST(DisplacedNearest, FlatTrianglesAreSearchedAsThemselves) {
   // Bumps on the bunny's upper half only: triangles whose whole one-ring
   // lies below the cut have bound 0 and are searched as their flat
