@@ -41,6 +41,12 @@ glm::vec3 weightsIn(const tessellate::SurfaceFrames& frames, const tessellate::S
   return glm::vec3(w);
 }
 
+// A patch's flat triangle, as the flat BVH and PatchGeometry hold it.
+std::array<glm::vec3, 3> flatOf(const tessellate::SurfaceFrames& frames, const tessellate::Patch& patch) {
+  const std::array<glm::dvec3, 3> c = tessellate::patchCorners(frames, patch);
+  return {glm::vec3(c[0]), glm::vec3(c[1]), glm::vec3(c[2])};
+}
+
 }  // namespace
 
 DisplacedNearest::DisplacedNearest(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
@@ -48,27 +54,6 @@ DisplacedNearest::DisplacedNearest(tessellate::SurfacePhase& phase, const voxel:
     : phase_(phase), grid_(frame), cacheBytes_(cacheBytes), bound_(static_cast<float>(phase.bound())),
       tolerance_(kTolerance * static_cast<float>(std::min({frame.voxelSizeMm.x, frame.voxelSizeMm.y, frame.voxelSizeMm.z}))),
       exactness_(exactness), reach_(exactness.band + grid_.cellRadius() + bound_) {}
-
-void DisplacedNearest::numberPatches() {
-  const tessellate::SurfaceFrames& frames = phase_.frames();
-  const auto T = static_cast<std::uint32_t>(frames.triangleCount());
-  firstPatch_.assign(T + 1, 0);
-  baseHeights_.resize(T);
-  std::vector<tessellate::Patch> patches;
-  for (std::uint32_t t = 0; t < T; ++t) {
-    patches.clear();
-    tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase_), patches);
-    firstPatch_[t + 1] = firstPatch_[t] + static_cast<std::uint32_t>(patches.size());
-    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-    for (int c = 0; c < 3; ++c) {
-      const float z = static_cast<float>(frames.corner(t, c).z);
-      lo = std::min(lo, z), hi = std::max(hi, z);
-    }
-    baseHeights_[t] = {lo, hi};
-  }
-  resident_.resize(firstPatch_.back());
-  lastUsed_.assign(firstPatch_.back(), 0);
-}
 
 void DisplacedNearest::coverHeights(float lo, float hi) {
   if (flat_ && lo >= windowLo_ && hi <= windowHi_) return;
@@ -81,19 +66,38 @@ void DisplacedNearest::coverHeights(float lo, float hi) {
   // reach the window are cut into patches (they may be huge: a cube's
   // face), and of theirs only those whose flat triangle reaches it are
   // kept. Numbers ascend, so candidates sort as over the whole surface.
+  // The first call numbers the patches on the same pass, on the first
+  // prepare() rather than with the stage: at 12 inches that takes a third
+  // of a second, which the slices below the part need not wait for.
   const tessellate::SurfaceFrames& frames = phase_.frames();
+  const auto T = static_cast<std::uint32_t>(frames.triangleCount());
+  const bool numbering = firstPatch_.empty();
+  if (numbering) {
+    firstPatch_.assign(T + 1, 0);
+    baseHeights_.resize(T);
+    for (std::uint32_t t = 0; t < T; ++t) {
+      float zLo = std::numeric_limits<float>::infinity(), zHi = -zLo;
+      for (int c = 0; c < 3; ++c) {
+        const float z = static_cast<float>(frames.corner(t, c).z);
+        zLo = std::min(zLo, z), zHi = std::max(zHi, z);
+      }
+      baseHeights_[t] = {zLo, zHi};
+    }
+  }
   windowIds_.clear();
   windowPatches_.clear();
   std::vector<glm::vec3> corners;
   std::vector<std::array<std::uint32_t, 3>> flat;
   std::vector<tessellate::Patch> patches;
-  for (std::uint32_t t = 0; t + 1 < firstPatch_.size(); ++t) {
-    if (baseHeights_[t][1] < lo || baseHeights_[t][0] > hi) continue;
+  for (std::uint32_t t = 0; t < T; ++t) {
+    const bool reaches = baseHeights_[t][1] >= lo && baseHeights_[t][0] <= hi;
+    if (!reaches && !numbering) continue;
     patches.clear();
     tessellate::splitTriangle(frames, t, tessellate::patchEdge(phase_), patches);
+    if (numbering) firstPatch_[t + 1] = firstPatch_[t] + static_cast<std::uint32_t>(patches.size());
+    if (!reaches) continue;
     for (std::uint32_t k = 0; k < patches.size(); ++k) {
-      const std::array<glm::dvec3, 3> c = tessellate::patchCorners(frames, patches[k]);
-      const std::array<glm::vec3, 3> f{glm::vec3(c[0]), glm::vec3(c[1]), glm::vec3(c[2])};
+      const std::array<glm::vec3, 3> f = flatOf(frames, patches[k]);
       if (std::max({f[0].z, f[1].z, f[2].z}) < lo || std::min({f[0].z, f[1].z, f[2].z}) > hi) continue;
       const auto i = static_cast<std::uint32_t>(corners.size());
       corners.insert(corners.end(), f.begin(), f.end());
@@ -101,6 +105,10 @@ void DisplacedNearest::coverHeights(float lo, float hi) {
       windowIds_.push_back(firstPatch_[t] + k);
       windowPatches_.push_back(patches[k]);
     }
+  }
+  if (numbering) {
+    resident_.resize(firstPatch_.back());
+    lastUsed_.assign(firstPatch_.back(), 0);
   }
   windowIds_.shrink_to_fit();
   windowPatches_.shrink_to_fit();
@@ -116,7 +124,6 @@ const tessellate::Patch& DisplacedNearest::patch(std::uint32_t id) const {
 }
 
 void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
-  if (firstPatch_.empty()) numberPatches();
   ++generation_;
   const auto byRows = [](const glm::ivec3& a, const glm::ivec3& b) { return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x); };
   // Flat queries start at the centres of the voxels' cells and reach at
@@ -137,13 +144,12 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   //    d(c) <= d_flat(c) + b. So every flat patch within d_flat(c) + 2R + 2b,
   //    and, for voxels within the band, within B + R + b.
   std::vector<std::vector<NearestSurface::Candidate>> flat(made.size());
-  const float reach = reach_;
   grid_.forRows(made, [&](std::size_t k, float& bound) {
     const glm::vec3 c = grid_.cellCentre(made[k]);
-    const float d = bound <= reach ? flat_->query(c, withSlack(bound)).distance
-                                   : flat_->queryWithin(c, withSlack(reach)).distance;
+    const float d = bound <= reach_ ? flat_->query(c, withSlack(bound)).distance
+                                    : flat_->queryWithin(c, withSlack(reach_)).distance;
     bound = d;
-    if (std::isfinite(d)) flat[k] = flat_->collect(c, withSlack(std::min(d + 2 * grid_.cellRadius() + 2 * bound_, reach)));
+    if (std::isfinite(d)) flat[k] = flat_->collect(c, withSlack(std::min(d + 2 * grid_.cellRadius() + 2 * bound_, reach_)));
     for (NearestSurface::Candidate& candidate : flat[k]) candidate.triangle = windowIds_[candidate.triangle];
   });
 
@@ -223,10 +229,6 @@ MicroHit DisplacedNearest::narrow(const glm::vec3& centre, float radius,
 
 void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
   const tessellate::SurfaceFrames& frames = phase_.frames();
-  auto flatOf = [&](const tessellate::Patch& patch) {
-    const std::array<glm::dvec3, 3> c = tessellate::patchCorners(frames, patch);
-    return std::array<glm::vec3, 3>{glm::vec3(c[0]), glm::vec3(c[1]), glm::vec3(c[2])};
-  };
   // A patch of a triangle whose bound is 0 is its flat triangle (its micro
   // triangles tile it), searched as one triangle; the rest are displaced.
   std::vector<std::uint32_t> displacedIds;
@@ -236,7 +238,7 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
       displacedIds.push_back(id);
       continue;
     }
-    const std::array<glm::vec3, 3> flat = flatOf(patch);
+    const std::array<glm::vec3, 3> flat = flatOf(frames, patch);
     std::vector<glm::vec3> corners(flat.begin(), flat.end()), weights;
     for (const tessellate::PatchCorner& c : patch.corners) weights.push_back(glm::vec3(c.weights));
     resident_[id] = std::make_unique<PatchGeometry>(patch.triangle, flat, corners, corners, std::move(weights),
@@ -256,7 +258,7 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
       positions[i] = glm::vec3(displaced.position(k, static_cast<std::uint32_t>(i)));
       weights[i] = weightsIn(frames, micro.points[i], patch.triangle);
     }
-    resident_[displacedIds[k]] = std::make_unique<PatchGeometry>(patch.triangle, flatOf(patch), base,
+    resident_[displacedIds[k]] = std::make_unique<PatchGeometry>(patch.triangle, flatOf(frames, patch), base,
                                                                  std::move(positions), std::move(weights),
                                                                  micro.triangles);
   });

@@ -85,13 +85,10 @@ class DisplacedNearest final : public NearestIndex {
   std::size_t patchesHeld() const { return windowIds_.size(); }
 
  private:
-  // Numbers the surface's patches (splitTriangle's order over the base
-  // triangles), on the first prepare(): at 12 inches that takes a third of
-  // a second, which the slices below the part need not wait for.
-  void numberPatches();
   // Makes the window of held patches cover the flat patches that reach
   // heights [lo, hi] (mm), with a window as tall again above, since the
-  // stream climbs.
+  // stream climbs. The first call also numbers the surface's patches
+  // (splitTriangle's order over the base triangles).
   void coverHeights(float lo, float hi);
   // A patch of the window, by its number.
   const tessellate::Patch& patch(std::uint32_t id) const;
