@@ -49,6 +49,7 @@
 // its voxel alone (its octant's list, the patches, fixed search orders),
 // so neither the thread count, nor the chunking, nor the cache changes a
 // bit of the output.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
