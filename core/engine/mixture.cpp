@@ -7,21 +7,21 @@
 namespace openfab::engine {
 
 MixtureGrid::MixtureGrid(std::size_t voxelCount, int capacity)
-    : capacity_(capacity), count_(voxelCount, 0), slots_(voxelCount * capacity), units_(voxelCount * capacity) {
+    : capacity_(capacity), count_(voxelCount, 0), slots_(voxelCount * capacity), units_(voxelCount * stored()) {
   assert(capacity >= 1 && capacity <= kMaxMaterialsPerVoxel);
 }
 
 void MixtureGrid::resize(std::size_t voxelCount) {
   count_.resize(voxelCount, 0);
   slots_.resize(voxelCount * capacity_);
-  units_.resize(voxelCount * capacity_);
+  units_.resize(voxelCount * stored());
 }
 
 void MixtureGrid::clear(std::size_t begin, std::size_t end) { std::fill(count_.begin() + begin, count_.begin() + end, 0); }
 
 void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities) {
   MaterialSlot* slots = slots_.data() + v * capacity_;
-  std::uint16_t* units = units_.data() + v * capacity_;
+  std::uint16_t units[kMaxMaterialsPerVoxel];
   float q[kMaxMaterialsPerVoxel];
   int n = 0, largest = 0;
   float total = 0;
@@ -43,6 +43,8 @@ void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, st
     left -= units[i];
   }
   if (n > 0) units[largest] = static_cast<std::uint16_t>(left);
+  // The last share is what the others leave, so it is not stored.
+  std::copy(units, units + std::max(n - 1, 0), units_.data() + v * stored());
   count_[v] = static_cast<std::uint8_t>(n);
 }
 
@@ -64,16 +66,16 @@ void MixtureGrid::copy(std::size_t to, const MixtureGrid& from, std::size_t v) {
   const int n = std::min<int>(from.count_[v], capacity_);
   // A plain loop: for a handful of entries a memmove call costs more.
   const MaterialSlot* fromSlots = from.slots_.data() + v * from.capacity_;
-  const std::uint16_t* fromUnits = from.units_.data() + v * from.capacity_;
+  const std::uint16_t* fromUnits = from.units_.data() + v * from.stored();
   MaterialSlot* toSlots = slots_.data() + to * capacity_;
-  std::uint16_t* toUnits = units_.data() + to * capacity_;
-  for (int i = 0; i < n; ++i) toSlots[i] = fromSlots[i], toUnits[i] = fromUnits[i];
+  std::uint16_t* toUnits = units_.data() + to * stored();
+  for (int i = 0; i < n; ++i) toSlots[i] = fromSlots[i];
+  for (int i = 0; i + 1 < n; ++i) toUnits[i] = fromUnits[i];
   count_[to] = static_cast<std::uint8_t>(n);
 }
 
 void MixtureGrid::setSingle(std::size_t v, MaterialSlot material) {
   slots_[v * capacity_] = material;
-  units_[v * capacity_] = Shares::kUnits;
   count_[v] = material ? 1 : 0;
 }
 
@@ -83,9 +85,8 @@ namespace openfab::engine {
 
 void MixtureGrid::fillSingle(std::size_t begin, std::size_t end, MaterialSlot material) {
   if (capacity_ == 1) {
-    // Dense runs: three straight fills the compiler turns into memset-like loops.
+    // Dense runs: two straight fills the compiler turns into memsets.
     std::fill(slots_.begin() + begin, slots_.begin() + end, material);
-    std::fill(units_.begin() + begin, units_.begin() + end, std::uint16_t(Shares::kUnits));
     std::fill(count_.begin() + begin, count_.begin() + end, material ? 1 : 0);
     return;
   }

@@ -7,13 +7,17 @@
 // printer's material list; slot 0 is void. Storage is dense with a fixed
 // capacity K per voxel, where K is the largest number of materials any
 // object in the slab can produce (1 for constant materials), so memory is
-// exactly nx*ny*nz*(1 + 3K) bytes and known before the slab is allocated.
+// exactly nx*ny*nz*(1 + K + 2(K - 1)) bytes and known before the slab is
+// allocated.
 //
 // Shares are kept as 16-bit counts of 1/32768 of the voxel that sum to
 // exactly 32768, not as floats: the slab is the engine's largest buffer (a
 // 12-inch layer holds 13 M voxels), and a step of 2^-15 is far below what
 // any dither resolves. A power of two keeps halves, quarters and the other
 // dyadic shares exact, as floats had them, so a 50/50 mixture stays one.
+// Since they sum to exactly 32768, a voxel's last share is not stored but
+// is what the others leave: two materials cost 5 bytes a voxel, not 7, and
+// one costs 2, not 4 (a 12-inch layer of two materials, 26 MB less).
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -30,16 +34,21 @@ using MaterialSlot = std::uint8_t;  // 0 = void, 1..64 = printer material
 // A voxel's shares, read as floats in [0, 1].
 class Shares {
  public:
-  Shares(const std::uint16_t* units, std::size_t n) : units_(units), n_(n) {}
-  std::size_t size() const { return n_; }
-  float operator[](std::size_t i) const { return float(units_[i]) * (1.0f / float(kUnits)); }
-  // The share in whole 1/kUnits, for exact integer sums.
-  std::uint32_t units(std::size_t i) const { return units_[i]; }
   static constexpr std::uint32_t kUnits = 32768;  // the whole voxel
 
+  // `stored` holds the first n - 1 shares; the last is what they leave.
+  Shares(const std::uint16_t* stored, std::size_t n) : stored_(stored), n_(n), last_(kUnits) {
+    for (std::size_t i = 0; i + 1 < n; ++i) last_ -= stored[i];
+  }
+  std::size_t size() const { return n_; }
+  float operator[](std::size_t i) const { return float(units(i)) * (1.0f / float(kUnits)); }
+  // The share in whole 1/kUnits, for exact integer sums.
+  std::uint32_t units(std::size_t i) const { return i + 1 < n_ ? stored_[i] : last_; }
+
  private:
-  const std::uint16_t* units_;
+  const std::uint16_t* stored_;
   std::size_t n_;
+  std::uint32_t last_;
 };
 
 class MixtureGrid {
@@ -50,7 +59,7 @@ class MixtureGrid {
   std::size_t voxelCount() const { return count_.size(); }
   int capacity() const { return capacity_; }
   static std::size_t bytesPerVoxel(int capacity) {
-    return 1 + std::size_t(capacity) * (sizeof(MaterialSlot) + sizeof(std::uint16_t));
+    return 1 + std::size_t(capacity) * sizeof(MaterialSlot) + std::size_t(capacity - 1) * sizeof(std::uint16_t);
   }
 
   // Changes the number of voxels; shrinking keeps the allocation, so a
@@ -66,7 +75,7 @@ class MixtureGrid {
   std::span<const MaterialSlot> materials(std::size_t v) const {
     return {slots_.data() + v * capacity_, count_[v]};
   }
-  Shares quantities(std::size_t v) const { return {units_.data() + v * capacity_, count_[v]}; }
+  Shares quantities(std::size_t v) const { return {units_.data() + v * stored(), count_[v]}; }
   // Replaces voxel v's mixture. Entries with quantity <= 0 are dropped, and
   // the rest are normalised to sum to 1 (the voxel is completely filled):
   // each share but the largest is rounded to the nearest 32768th, and the
@@ -81,13 +90,16 @@ class MixtureGrid {
   void fillSingle(std::size_t begin, std::size_t end, MaterialSlot material);
 
  private:
+  // Shares stored per voxel: all but the last.
+  std::size_t stored() const { return std::size_t(capacity_ - 1); }
+
   int capacity_ = 0;
   std::vector<std::uint8_t> count_;
   // Entries beyond a voxel's count are never read, so they are left
   // uninitialized: a grid for a whole slice costs no fill, and only the
   // pages of voxels that are set are ever touched.
   std::vector<MaterialSlot, UninitializedAllocator<MaterialSlot>> slots_;
-  std::vector<std::uint16_t, UninitializedAllocator<std::uint16_t>> units_;  // 1/Shares::kUnits each
+  std::vector<std::uint16_t, UninitializedAllocator<std::uint16_t>> units_;  // stored() per voxel, 1/Shares::kUnits each
 };
 
 }  // namespace openfab::engine

@@ -59,6 +59,29 @@ TEST(MixtureGrid, CopyKeepsAVoxelAsItIs) {
   EXPECT_EQ(narrow.size(0), 0);
 }
 
+TEST(MixtureGrid, TheUnstoredLastShareIsWhatTheOthersLeave) {
+  // A voxel's last share is not stored: it must read back whole for a
+  // single material, whatever the capacity, and as the rest of a mixture
+  // after a voxel with other shares was overwritten.
+  for (int capacity : {1, 2, 5}) {
+    MixtureGrid g(3, capacity);
+    g.fillSingle(0, 3, 4);
+    for (std::size_t v = 0; v < 3; ++v) {
+      ASSERT_EQ(g.size(v), 1);
+      EXPECT_EQ(g.quantities(v).units(0), Shares::kUnits) << capacity;
+    }
+    if (capacity < 2) continue;
+    const MaterialSlot slots[] = {1, 2};
+    const float amounts[] = {0.25f, 0.75f};
+    g.set(1, slots, amounts);
+    EXPECT_EQ(g.quantities(1).units(0), Shares::kUnits / 4);
+    EXPECT_EQ(g.quantities(1).units(1), 3 * Shares::kUnits / 4);
+    g.setSingle(1, 6);
+    EXPECT_EQ(g.quantities(1).units(0), Shares::kUnits) << capacity;
+  }
+  EXPECT_LT(MixtureGrid::bytesPerVoxel(2), 1 + 2 * 3);  // the last share is not stored
+}
+
 TEST(MixtureGrid, ResizeKeepsNewVoxelsVoid) {
   MixtureGrid g(2, 2);
   const MaterialSlot slot[] = {1};
