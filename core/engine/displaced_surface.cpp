@@ -19,7 +19,11 @@ constexpr std::size_t kPatchesPerBatch = 256;
 
 DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame,
                                    const CancelToken* cancel)
-    : phase_(phase), frame_(frame), cancel_(cancel), patchEdge_(tessellate::patchEdge(phase)) {
+    : phase_(phase),
+      frame_(frame),
+      cancel_(cancel),
+      patchEdge_(tessellate::patchEdge(phase)),
+      patchMaker_(phase.frames(), patchEdge_) {
   const tessellate::SurfaceFrames& frames = phase.frames();
   const std::size_t T = frames.triangleCount();
   firstLayer_.resize(T);
@@ -78,32 +82,39 @@ void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patche
   });
 }
 
-void DisplacedSurface::addPending(const tessellate::Patch& patch, int depth) {
+void DisplacedSurface::addPending(const tessellate::Patch& patch, const tessellate::PatchPath& path) {
   const auto [lo, hi] = reachableLayers(patch.triangle, tessellate::patchBox(phase_.frames(), patch));
   // Its pieces' corners are on its edges or inside it, so their boxes are
   // inside its box but for rounding, which a layer's margin covers.
-  pending_.push({patch, lo - 1, hi + 1, depth, false, false, pendingOrder_++});
+  pending_.push({path, lo - 1, hi + 1, false, false, pendingOrder_++});
 }
 
-bool DisplacedSurface::takePending(int first, int last, std::size_t most, std::vector<PendingPatch>& reached) {
+bool DisplacedSurface::takePending(int first, int last, std::size_t most, std::vector<PendingPatch>& reached,
+                                   std::vector<tessellate::Patch>& patches) {
   const tessellate::SurfaceFrames& frames = phase_.frames();
-  while (next_ < order_.size() && firstLayer_[order_[next_]] <= last) addPending(tessellate::wholeTriangle(order_[next_++]), 0);
+  while (next_ < order_.size() && firstLayer_[order_[next_]] <= last) {
+    const std::uint32_t t = order_[next_++];
+    addPending(tessellate::wholeTriangle(t), tessellate::PatchPath::whole(t));
+  }
   tessellate::Pieces pieces;
   reached.clear();
+  patches.clear();
   while (reached.size() < most && !pending_.empty() && pending_.top().firstLayer <= last) {
     const PendingPatch p = pending_.top();
     pending_.pop();
     if (p.lastLayer < first) continue;  // the stream is already past it
+    const tessellate::Patch& patch = patchMaker_.make(p.path);
     if (p.leaf) {
       reached.push_back(p);
+      patches.push_back(patch);
       continue;
     }
-    const int count = tessellate::splitOnce(frames, p.patch, patchEdge_, p.depth, pieces);
+    const int count = tessellate::splitOnce(frames, patch, patchEdge_, p.path.depth, pieces);
     if (count == 0) {
-      const auto [lo, hi] = reachableLayers(p.patch.triangle, tessellate::patchBox(frames, p.patch));
-      pending_.push({p.patch, lo, hi, p.depth, true, false, pendingOrder_++});
+      const auto [lo, hi] = reachableLayers(patch.triangle, tessellate::patchBox(frames, patch));
+      pending_.push({p.path, lo, hi, true, false, pendingOrder_++});
     }
-    for (int i = 0; i < count; ++i) addPending(pieces[i], p.depth + 1);
+    for (int i = 0; i < count; ++i) addPending(pieces[i], p.path.child(i));
   }
   return !reached.empty();
 }
@@ -116,10 +127,8 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
   std::vector<tessellate::Patch> work;
   std::vector<voxel::FixedMesh> meshes;
   tessellate::DisplacedPatches displaced;
-  while (takePending(first, last, kPatchesPerBatch, reached)) {
+  while (takePending(first, last, kPatchesPerBatch, reached, work)) {
     const std::size_t count = reached.size();
-    work.resize(count);
-    for (std::size_t k = 0; k < count; ++k) work[k] = reached[k].patch;
     tessellate::displacePatches(phase_, work, displaced);
     meshes.assign(count, {});
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
@@ -141,7 +150,7 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
       // million idle micro triangles).
       const int idle = micro.firstLayer() - last - 1, used = micro.lastLayer() - micro.firstLayer() + 1;
       if (!p.exact && idle >= used) {
-        pending_.push({p.patch, micro.firstLayer(), micro.lastLayer(), p.depth, true, true, pendingOrder_++});
+        pending_.push({p.path, micro.firstLayer(), micro.lastLayer(), true, true, pendingOrder_++});
         continue;
       }
       clamped_ += displaced.clamped[k];

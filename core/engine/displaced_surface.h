@@ -26,6 +26,7 @@
 #include "core/common/cancel.h"
 #include "core/geometry/triangle_mesh.h"
 #include "core/tessellate/micro_patch.h"
+#include "core/tessellate/patch_path.h"
 #include "core/tessellate/surface_phase.h"
 #include "core/voxel/fixed_mesh.h"
 
@@ -75,7 +76,9 @@ class DisplacedSurface {
 
   // Points whose displacement was longer than the bound and was clamped.
   std::int64_t clampedPoints() const { return clamped_; }
-  std::size_t bytes() const { return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]); }
+  std::size_t bytes() const {
+    return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]) + pending_.size() * sizeof(PendingPatch);
+  }
 
  private:
   // A patch the stream has reached: its displaced micro geometry, kept
@@ -88,11 +91,12 @@ class DisplacedSurface {
   // its patches from its lowest layer to its highest (at 12 inches about
   // 70 MB of them through the insect in amber's dome and wings).
   struct PendingPatch {
-    tessellate::Patch patch;
+    // Held as its path (tessellate/patch_path.h): a quarter of a million
+    // of them wait through the 12-inch insect in amber's wings.
+    tessellate::PatchPath path;
     // Reachable layers: a final patch's own; a larger piece's one layer
     // wider each way, so it is split before any of its patches is needed.
     int firstLayer = 0, lastLayer = 0;
-    int depth = 0;
     bool leaf = false;  // a patch, not to be split further
     // Displaced once and found to cut only layers well above the band that
     // reached it, so put back until the stream reaches those: its layers
@@ -105,11 +109,12 @@ class DisplacedSurface {
       return a.firstLayer != b.firstLayer ? a.firstLayer > b.firstLayer : a.order > b.order;
     }
   };
-  void addPending(const tessellate::Patch& patch, int depth);
+  void addPending(const tessellate::Patch& patch, const tessellate::PatchPath& path);
   // Splits the pieces that layers [first, last] reach and appends the
-  // patches among them to `reached`, up to `most` of them (false: none
-  // was left).
-  bool takePending(int first, int last, std::size_t most, std::vector<PendingPatch>& reached);
+  // patches among them to `reached`, and the patches themselves to
+  // `patches`, up to `most` of them (false: none was left).
+  bool takePending(int first, int last, std::size_t most, std::vector<PendingPatch>& reached,
+                   std::vector<tessellate::Patch>& patches);
 
   // Tessellates and displaces the patches into micro triangles in mm.
   void displacePatches(std::span<const tessellate::Patch> patches,
@@ -138,6 +143,7 @@ class DisplacedSurface {
   std::vector<int> firstLayer_;       // of each base triangle
   std::size_t next_ = 0;
   std::priority_queue<PendingPatch, std::vector<PendingPatch>, LaterPending> pending_;
+  tessellate::PatchMaker patchMaker_;  // makes the patches of pending_'s paths
   std::uint64_t pendingOrder_ = 0;
   std::deque<ActivePatch> active_;
   std::size_t cachedBytes_ = 0;

@@ -4,6 +4,7 @@
 add_library(openfab_tessellate STATIC
   surface_frames.cpp
   patches.cpp
+  patch_path.cpp
   micro_triangulation.cpp
   micro_patch.cpp
   displaced_patches.cpp)
