@@ -76,9 +76,11 @@ class DisplacedSurface {
 
   // Points whose displacement was longer than the bound and was clamped.
   std::int64_t clampedPoints() const { return clamped_; }
-  std::size_t bytes() const {
-    return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]) + pending_.size() * sizeof(PendingPatch);
-  }
+  // Memory held: the micro geometry of the patches in use, and the queue
+  // of pieces waiting.
+  std::size_t bytes() const { return microBytes() + pending_.size() * sizeof(PendingPatch); }
+  // The micro geometry alone.
+  std::size_t microBytes() const { return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]); }
 
  private:
   // A patch the stream has reached: its displaced micro geometry, kept

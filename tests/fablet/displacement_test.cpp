@@ -150,13 +150,13 @@ TEST(Displacement, PatchesTheBoundReachesLongBeforeTheirTrianglesAreNotHeldMeanw
   engine::DisplacedSurface surface(*phase, frame);
   const int reachLo = static_cast<int>(std::floor((z - phase->bound()) / 0.127));
   int firstCut = -1;
-  std::vector<std::size_t> held;  // bytes held at each layer, from reachLo
+  std::vector<std::size_t> held;  // micro geometry held at each layer, from reachLo
   std::size_t triangles = 0;
   for (int layer = reachLo - 2; layer < static_cast<int>((z + phase->bound()) / 0.127) + 2; ++layer) {
     const auto& pieces = surface.trianglesFor(layer, layer);
     if (!pieces.empty() && firstCut < 0) firstCut = layer;
     for (const voxel::FixedMesh* m : pieces) triangles += m->size();
-    held.push_back(surface.bytes());
+    held.push_back(surface.microBytes());
     surface.finishBand(layer);
   }
   ASSERT_GT(triangles, 10000u);  // the bumps cut layers all over the square
