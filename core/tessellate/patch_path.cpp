@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <stdexcept>
 
 namespace openfab::tessellate {
 
 PatchPath PatchPath::child(int piece) const {
+  // splitOnce throws past 60 levels, so no path runs out of its 128 bits.
+  assert(depth < 64 && piece >= 0 && piece < 4);
   PatchPath c = *this;
   c.pieces[depth / 32] |= std::uint64_t(piece) << (2 * (depth % 32));
   c.depth = static_cast<std::uint8_t>(depth + 1);
