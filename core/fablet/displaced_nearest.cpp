@@ -171,8 +171,14 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   for (const glm::ivec3& cell : cells)
     for (std::uint32_t id : grid_.cell(cell).reach) need(id);
   std::sort(missing.begin(), missing.end());
-  for (std::size_t i = 0; i < missing.size(); i += kPatchesPerBatch)
+  // Patches this chunk does not need make room before each batch comes
+  // in: evicting only after the whole chunk let a chunk reaching a new
+  // part of the surface hold its flat lists' patches on top of a full
+  // cache (at 12 inches, the Spikes' heap 130 MB above the cap).
+  for (std::size_t i = 0; i < missing.size(); i += kPatchesPerBatch) {
+    evict();
     displace(std::span(missing).subspan(i, std::min(kPatchesPerBatch, missing.size() - i)));
+  }
 
   // 3. Narrow each new cell by the displaced geometry, then its octants.
   //    A point within the first step of every voxel settles them all.
