@@ -1,7 +1,8 @@
 #include "core/fablet/patch_geometry.h"
 
 #include <algorithm>
-#include <numeric>
+#include <bit>
+#include <span>
 #include <stdexcept>
 
 #include <glm/common.hpp>
@@ -49,70 +50,87 @@ PatchGeometry::PatchGeometry(std::uint32_t triangle, const std::array<glm::vec3,
     }
   }
   const auto n = static_cast<std::uint32_t>(triangles_.size());
-  std::vector<glm::vec3> centroids(n);
   planes_.resize(n);
+  BuildScratch scratch;
+  scratch.order.resize(n);
+  scratch.spare.resize(n);
+  scratch.keys.resize(n);
+  scratch.centroids.resize(n);
+  scratch.spareCentroids.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const Corners k = corners(i);
     const glm::vec3 normal = glm::cross(k.b - k.a, k.c - k.a);
     const float length = glm::length(normal);
     planes_[i] = length > 0 ? glm::vec4(normal / length, glm::dot(normal / length, k.a)) : glm::vec4(0.0f);
-    centroids[i] = (k.a + k.b + k.c) / 3.0f;
+    scratch.centroids[i] = (k.a + k.b + k.c) / 3.0f;
+    scratch.order[i] = i;
   }
   nodes_.reserve(2 * (n / kLeafTriangles + 1));
   nodes_.push_back({});
-  if (n > 0) build(0, 0, n, centroids);
+  if (n == 0) return;
+  build(0, 0, n, scratch);
+  // The tree was built over positions; put the triangles and their planes
+  // in leaf order once, rather than at every level.
+  std::vector<std::array<std::uint16_t, 3>> leafTriangles(n);
+  std::vector<glm::vec4> leafPlanes(n);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    leafTriangles[k] = triangles_[scratch.order[k]];
+    leafPlanes[k] = planes_[scratch.order[k]];
+  }
+  triangles_ = std::move(leafTriangles);
+  planes_ = std::move(leafPlanes);
 }
 
-void PatchGeometry::build(std::uint32_t node, std::uint32_t first, std::uint32_t count,
-                          std::vector<glm::vec3>& centroids) {
-  glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-  glm::vec3 clo = lo, chi = hi;
-  for (std::uint32_t i = first; i < first + count; ++i) {
-    const Corners k = corners(i);
-    for (const glm::vec3& v : {k.a, k.b, k.c}) {
-      lo = glm::min(lo, v);
-      hi = glm::max(hi, v);
+void PatchGeometry::build(std::uint32_t node, std::uint32_t first, std::uint32_t count, BuildScratch& scratch) {
+  const std::uint32_t end = first + count;
+  if (count <= kLeafTriangles) {
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (std::uint32_t i = first; i < end; ++i) {
+      const Corners k = corners(scratch.order[i]);
+      lo = glm::min(glm::min(lo, k.a), glm::min(k.b, k.c));
+      hi = glm::max(glm::max(hi, k.a), glm::max(k.b, k.c));
     }
-    clo = glm::min(clo, centroids[i]);
-    chi = glm::max(chi, centroids[i]);
+    nodes_[node] = {lo, first, hi, count};
+    return;
   }
-  nodes_[node] = {lo, first, hi, count};
-  if (count <= kLeafTriangles) return;
+  glm::vec3 clo(std::numeric_limits<float>::infinity()), chi(-std::numeric_limits<float>::infinity());
+  for (std::uint32_t i = first; i < end; ++i) {
+    clo = glm::min(clo, scratch.centroids[i]);
+    chi = glm::max(chi, scratch.centroids[i]);
+  }
 
-  // Median split along the centroids' longest side; ties by index keep
-  // the tree the same on every run.
+  // Median split along the centroids' longest side; ties by position keep
+  // the tree the same on every run. A key packs the coordinate's order
+  // above the position, so the selection compares integers (-0 is made +0
+  // first: the floats compare equal and must tie by position).
   const glm::vec3 extent = chi - clo;
   const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
-  std::vector<std::uint32_t> order(count);
-  std::iota(order.begin(), order.end(), first);
-  const std::uint32_t half = count / 2;
-  std::nth_element(order.begin(), order.begin() + half, order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return centroids[a][axis] < centroids[b][axis] || (centroids[a][axis] == centroids[b][axis] && a < b);
-  });
-  std::vector<std::array<std::uint16_t, 3>> tris(count);
-  std::vector<glm::vec4> planes(count);
-  std::vector<glm::vec3> cents(count);
-  for (std::uint32_t k = 0; k < count; ++k) {
-    tris[k] = triangles_[order[k]];
-    planes[k] = planes_[order[k]];
-    cents[k] = centroids[order[k]];
+  const auto keys = std::span(scratch.keys).subspan(first, count);
+  for (std::uint32_t i = first; i < end; ++i) {
+    const auto bits = std::bit_cast<std::uint32_t>(scratch.centroids[i][axis] + 0.0f);
+    const std::uint32_t ordered = bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+    keys[i - first] = std::uint64_t(ordered) << 32 | i;
   }
-  std::copy(tris.begin(), tris.end(), triangles_.begin() + first);
-  std::copy(planes.begin(), planes.end(), planes_.begin() + first);
-  std::copy(cents.begin(), cents.end(), centroids.begin() + first);
+  const std::uint32_t half = count / 2;
+  std::nth_element(keys.begin(), keys.begin() + half, keys.end());
+  // The positions' triangles and centroids follow the split.
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const auto from = static_cast<std::uint32_t>(keys[k]);
+    scratch.spare[first + k] = scratch.order[from];
+    scratch.spareCentroids[first + k] = scratch.centroids[from];
+  }
+  std::copy_n(scratch.spare.begin() + first, count, scratch.order.begin() + first);
+  std::copy_n(scratch.spareCentroids.begin() + first, count, scratch.centroids.begin() + first);
 
-  // The two children are adjacent: an inner node stores the first.
+  // The two children are adjacent: an inner node stores the first. Its box
+  // is theirs together (min and max are exact, so it is the box of its
+  // triangles' corners).
   const auto child = static_cast<std::uint32_t>(nodes_.size());
-  nodes_[node].first = child;
-  nodes_[node].count = 0;
   nodes_.resize(nodes_.size() + 2);
-  build(child, first, half, centroids);
-  build(child + 1, first + half, count - half, centroids);
-}
-
-float PatchGeometry::boxDistanceSquared(const glm::vec3& p, const glm::vec3& lo, const glm::vec3& hi) {
-  const glm::vec3 d = glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f));
-  return glm::dot(d, d);
+  build(child, first, half, scratch);
+  build(child + 1, first + half, count - half, scratch);
+  nodes_[node] = {glm::min(nodes_[child].lo, nodes_[child + 1].lo), child,
+                  glm::max(nodes_[child].hi, nodes_[child + 1].hi), 0};
 }
 
 float PatchGeometry::prismDistance(const glm::vec3& p) const {
@@ -149,12 +167,20 @@ void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolera
   const float limit2 = limitSquared(best.distance, tolerance);
   if (boxDistanceSquared(p, nodes_[0].lo, nodes_[0].hi) > limit2) return;
   if (prismDistance(p) > std::sqrt(limit2)) return;
-  std::uint32_t stack[64];
+  // Each entry keeps its box's squared distance, computed when its parent
+  // ordered the children: the bound tightens while it waits, so it is
+  // compared again when it comes off the stack.
+  struct Entry {
+    std::uint32_t node;
+    float distance2;
+  };
+  Entry stack[64];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, 0.0f};
   while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (boxDistanceSquared(p, n.lo, n.hi) > limitSquared(best.distance, tolerance)) continue;
+    const Entry e = stack[--top];
+    if (e.distance2 > limitSquared(best.distance, tolerance)) continue;
+    const Node& n = nodes_[e.node];
     if (n.count > 0) {
       for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
         test(p, patch, i, best, std::sqrt(limitSquared(best.distance, tolerance)));
@@ -163,8 +189,8 @@ void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolera
     // Nearer child last, so it is searched first and tightens the bound.
     const float d0 = boxDistanceSquared(p, nodes_[n.first].lo, nodes_[n.first].hi);
     const float d1 = boxDistanceSquared(p, nodes_[n.first + 1].lo, nodes_[n.first + 1].hi);
-    stack[top++] = d0 <= d1 ? n.first + 1 : n.first;
-    stack[top++] = d0 <= d1 ? n.first : n.first + 1;
+    stack[top++] = d0 <= d1 ? Entry{n.first + 1, d1} : Entry{n.first, d0};
+    stack[top++] = d0 <= d1 ? Entry{n.first, d0} : Entry{n.first + 1, d1};
   }
 }
 

@@ -9,6 +9,8 @@
 #include <limits>
 #include <vector>
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/fablet/nearest_surface.h"
@@ -86,8 +88,19 @@ class PatchGeometry {
     const auto& t = triangles_[micro];
     return {positions_[t[0]], positions_[t[1]], positions_[t[2]]};
   }
-  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count, std::vector<glm::vec3>& centroids);
-  static float boxDistanceSquared(const glm::vec3& p, const glm::vec3& lo, const glm::vec3& hi);
+  // The tree is built over positions: `order` names the triangle at each
+  // position, `centroids` holds the position's centroid, and the keys and
+  // spares are the split's room, allocated once for the whole tree.
+  struct BuildScratch {
+    std::vector<std::uint64_t> keys;
+    std::vector<std::uint32_t> order, spare;
+    std::vector<glm::vec3> centroids, spareCentroids;
+  };
+  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count, BuildScratch& scratch);
+  static float boxDistanceSquared(const glm::vec3& p, const glm::vec3& lo, const glm::vec3& hi) {
+    const glm::vec3 d = glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f));
+    return glm::dot(d, d);
+  }
 
   // A cache entry is a few tens of bytes per micro triangle: vertices and
   // their weights once, 16-bit corner indices (a patch has at most a few
