@@ -3,6 +3,10 @@
 #include <fstream>
 #include <string>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace openfab {
 
 void MemoryLedger::add(std::size_t bytes) {
@@ -26,6 +30,12 @@ std::size_t peakResidentBytes() {
     status.ignore(1 << 12, '\n');
   }
   return 0;
+}
+
+void returnFreeMemory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 }  // namespace openfab

@@ -22,4 +22,11 @@ class MemoryLedger {
 // Peak resident set size of this process in bytes (VmHWM), 0 if unknown.
 std::size_t peakResidentBytes();
 
+// Hands the allocator's free pages back to the system (glibc's
+// malloc_trim; nothing elsewhere). Freed memory inside the heap stays
+// resident otherwise: after the 12-inch insect in amber's wings, whose
+// micro geometry comes and goes in millions of small blocks over both
+// threads' arenas, 26 MB of it.
+void returnFreeMemory();
+
 }  // namespace openfab

@@ -219,6 +219,10 @@ class PrintSession::Impl {
         quality_.addSlab(mixtures_, {slab_.columns, slab_.rows, height, layer},
                          std::span<const std::uint8_t>(slots_.data(), layerVoxels * height));
 
+      // What the slab's transients freed goes back before the next slab,
+      // so it does not add to that slab's peak (a few ms a slab).
+      returnFreeMemory();
+
       done += height;
       layer += height;
       stats.voxelsProcessed += std::int64_t(layerVoxels) * height;
