@@ -1,10 +1,15 @@
 #include "core/common/memory.h"
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace openfab {
@@ -35,6 +40,17 @@ std::size_t peakResidentBytes() {
 void returnFreeMemory() {
 #if defined(__GLIBC__)
   malloc_trim(0);
+#endif
+}
+
+void releasePages(void* begin, std::size_t bytes) {
+#if defined(__linux__)
+  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+  const auto start = reinterpret_cast<std::uintptr_t>(begin);
+  const std::uintptr_t lo = (start + page - 1) / page * page, hi = (start + bytes) / page * page;
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_DONTNEED);
+#else
+  (void)begin, (void)bytes;
 #endif
 }
 

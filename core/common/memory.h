@@ -29,4 +29,9 @@ std::size_t peakResidentBytes();
 // threads' arenas, 26 MB of it.
 void returnFreeMemory();
 
+// Gives the pages wholly inside [begin, begin + bytes) back to the system
+// (madvise on Linux; nothing elsewhere). They read as zero when touched
+// again, so this is for buffers rewritten before they are read.
+void releasePages(void* begin, std::size_t bytes);
+
 }  // namespace openfab

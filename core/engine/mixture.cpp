@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cstring>
 
+#include "core/common/memory.h"
+
 namespace openfab::engine {
 
 MixtureGrid::MixtureGrid(std::size_t voxelCount, int capacity)
@@ -18,6 +20,16 @@ void MixtureGrid::resize(std::size_t voxelCount) {
 }
 
 void MixtureGrid::clear(std::size_t begin, std::size_t end) { std::fill(count_.begin() + begin, count_.begin() + end, 0); }
+
+void MixtureGrid::releaseFrom(std::size_t first) {
+  const auto release = [first](auto& v, std::size_t perVoxel) {
+    if (first * perVoxel < v.capacity())
+      releasePages(v.data() + first * perVoxel, (v.capacity() - first * perVoxel) * sizeof(v[0]));
+  };
+  release(count_, 1);
+  release(slots_, std::size_t(capacity_));
+  release(units_, stored());
+}
 
 void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities) {
   MaterialSlot* slots = slots_.data() + v * capacity_;

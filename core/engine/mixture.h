@@ -67,6 +67,10 @@ class MixtureGrid {
   void resize(std::size_t voxelCount);
   // Clears voxels [begin, end) to void.
   void clear(std::size_t begin, std::size_t end);
+  // Gives back the memory of voxels from `first` on, to the end of what is
+  // allocated (a slab cut short, engine/render.cpp); they read as void
+  // until set again.
+  void releaseFrom(std::size_t first);
   // Number of (material, quantity) entries stored for voxel v.
   int size(std::size_t v) const { return count_[v]; }
   // The first voxel in [v, end) that is not void, or end. Skips void a

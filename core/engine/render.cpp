@@ -167,13 +167,18 @@ class PrintSession::Impl {
     mixtures_ = MixtureGrid(layerVoxels * maxSlab, capacity_);
     slots_.assign(layerVoxels * maxSlab, 0);
     // The range's buffers go when it ends, however it ends; the session
-    // keeps only what it placed.
+    // keeps only what it placed. The ledger holds the layers in use (see
+    // holdLayers) and what the ditherer keeps whatever the slab height.
+    heldLayers_ = maxSlab;
+    ditherFixed_ = ditherFixed;
+    ledger_.add(plan_.bytesPerLayer * maxSlab + ditherFixed);
     struct Held {
-      MemoryLedger& ledger;
-      std::size_t bytes;
-      ~Held() { ledger.release(bytes); }
-    } held{ledger_, plan_.bytesPerLayer * maxSlab + ditherFixed};
-    ledger_.add(held.bytes);
+      Impl& impl;
+      ~Held() {
+        impl.ledger_.release(impl.plan_.bytesPerLayer * impl.heldLayers_ + impl.ditherFixed_);
+        impl.heldLayers_ = 0;
+      }
+    } held{*this};
 
     output::RenderStats stats;
     stats.threads = threads;
@@ -188,11 +193,11 @@ class PrintSession::Impl {
     int done = 0;
     for (int layer = first; layer <= last;) {
       if (cancel_) cancel_->throwIfCancelled();
-      const int height = slabHeight(layer, done == 0 ? plan_.firstSlabLayers : plan_.slabLayers, last);
+      const int planned = slabHeight(layer, done == 0 ? plan_.firstSlabLayers : plan_.slabLayers, last);
       slab_.firstLayer = layer;
-      slab_.layers = height;
-      mixtures_.resize(layerVoxels * height);
-      const int slabLast = layer + height - 1;
+      slab_.layers = planned;
+      mixtures_.resize(layerVoxels * planned);
+      const int slabLast = layer + planned - 1;
 
       // Working set: bring in objects the slab reaches, drop finished ones.
       while (nextQueued < queue.size() && objects_[queue[nextQueued]].bounds.layerLo <= slabLast) {
@@ -205,6 +210,7 @@ class PrintSession::Impl {
         if (!a.object->displaced) a.sweep(layer, slabLast);
 
       processSlab(working);
+      const int height = slab_.layers;  // fewer than planned where the room went to a band
       if (cancel_) cancel_->throwIfCancelled();
       if (done == 0) stats.firstSliceSeconds = seconds(start);
 
@@ -236,11 +242,14 @@ class PrintSession::Impl {
     for (const LayerScratch& s : scratch_) stats.openRows += s.openRows;
     for (const auto& o : objects_)
       if (o.displaced) stats.clampedDisplacements += o.displaced->clampedPoints();
+    // The slab's buffers go before the sink finishes: its last files (at
+    // 12 inches a 26 MB support map to encode) need none of them.
+    holdLayers(0);
+    mixtures_ = MixtureGrid();
+    slots_ = {};
     stats.peakEngineBytes = ledger_.peak();
     stats.peakResidentBytes = peakResidentBytes();
     sink.finish(stats);
-    mixtures_ = MixtureGrid();
-    slots_ = {};
     return stats;
   }
 
@@ -304,8 +313,49 @@ class PrintSession::Impl {
     cacheBytes_ = bytes;
   }
 
+  // How many of the slab's layers fit beside what follows the print's
+  // area rather than its height: the displaced bands swept so far, the
+  // support map and the quality report. They share the working size with
+  // the slab, so at 12 inches a band of a flat part (the insect's wings:
+  // 100 MB of micro geometry and waiting pieces) takes a layer's room
+  // rather than adding to it; the stages' kernels and nearest-surface
+  // caches have fixed sizes of their own. Everything the ledger holds stays
+  // within the budget. A ditherer that needs whole tiles of layers keeps
+  // its slabs.
+  int layersThatFit(const std::vector<ActiveObject>& working) const {
+    if (layerMultiple_ > 1) return slab_.layers;
+    std::size_t area = quality_.bytes() + (support_ ? support_->bytes() : 0);
+    for (const auto& a : working)
+      if (a.object->displaced) area += a.object->displaced->bytes();
+    const std::size_t slab = plan_.bytesPerLayer * heldLayers_ + ditherFixed_;
+    const std::size_t others = ledger_.current() - std::min(ledger_.current(), slab);
+    const auto room = [](std::size_t total, std::size_t used) { return total > used ? total - used : 0; };
+    const std::size_t bytes =
+        std::min(room(plan_.targetBytes, area), room(options_.memoryBudgetBytes, others + ditherFixed_));
+    int fit = static_cast<int>(std::min<std::size_t>(bytes / plan_.bytesPerLayer, slab_.layers));
+    const int threads = tbb::this_task_arena::max_concurrency();
+    if (fit < slab_.layers && fit > threads) fit -= fit % threads;
+    return std::max(fit, 1);
+  }
+
+  // The slab buffers' first n layers are in use. Layers beyond them give
+  // their pages back, so a slab cut short for a band really is smaller, and
+  // the ledger holds only the layers in use.
+  void holdLayers(int n) {
+    const std::size_t layerVoxels = std::size_t(slab_.columns) * slab_.rows;
+    if (n < heldLayers_) {
+      mixtures_.releaseFrom(layerVoxels * n);
+      releasePages(slots_.data() + layerVoxels * n, slots_.size() - layerVoxels * n);
+      ledger_.release(plan_.bytesPerLayer * std::size_t(heldLayers_ - n));
+    } else {
+      ledger_.add(plan_.bytesPerLayer * std::size_t(n - heldLayers_));
+    }
+    heldLayers_ = n;
+  }
+
   // Voxelizes the slab's layers in parallel, then runs the volume stages
-  // and the ditherer over the whole slab.
+  // and the ditherer over the whole slab. A slab with a displaced band may
+  // end early (layersThatFit): slab_.layers is what it kept.
   void processSlab(std::vector<ActiveObject>& working) {
     const std::size_t layerVoxels = std::size_t(slab_.columns) * slab_.rows;
     // spans[layer][k]: voxels of working[k] in that layer.
@@ -316,11 +366,27 @@ class PrintSession::Impl {
     // (a flat object can have millions of micro triangles per layer).
     const bool displaced = std::any_of(working.begin(), working.end(), [](const auto& a) { return a.object->displaced != nullptr; });
     const int step = displaced ? std::max(2 * tbb::this_task_arena::max_concurrency(), 4) : slab_.layers;
+    // Where slabs are a layer per thread (13 M-voxel layers at 12 inches),
+    // one sweep can bring a band larger than a layer (the insect's wings:
+    // 34 -> 127 MB), so the slab holds only its first layer until the sweep
+    // says how many fit; elsewhere the pages stay, as touching them again
+    // each slab would cost more than it saves.
+    if (displaced && plan_.slabLayers <= tbb::this_task_arena::max_concurrency()) holdLayers(std::min(heldLayers_, 1));
     for (int z0 = 0; z0 < slab_.layers; z0 += step) {
-      const int z1 = std::min(z0 + step, slab_.layers);
+      int z1 = std::min(z0 + step, slab_.layers);
       for (auto& a : working)
         if (a.object->displaced) a.sweep(slab_.firstLayer + z0, slab_.firstLayer + z1 - 1);
       trackCacheBytes(working);
+      // A slab ends early when what the sweep brought leaves no room for its
+      // other layers: at least one layer of this step is voxelized, and the
+      // band goes on from the next slab's first layer. (Without a band, the
+      // plan already left the room.)
+      if (displaced) {
+        slab_.layers = std::clamp(layersThatFit(working), z0 + 1, slab_.layers);
+        z1 = std::min(z1, slab_.layers);
+        mixtures_.resize(layerVoxels * slab_.layers);
+      }
+      holdLayers(slab_.layers);
       tbb::parallel_for(z0, z1, [&](int z) {
         // A cancel skips the rest of the slab; run() throws before output.
         if (cancel_ && cancel_->cancelled()) return;
@@ -408,6 +474,8 @@ class PrintSession::Impl {
   std::unique_ptr<dither::Ditherer> ditherer_;
   dither::DitherQuality quality_;
   std::size_t cacheBytes_ = 0;
+  int heldLayers_ = 0;          // slab layers the ledger holds (holdLayers)
+  std::size_t ditherFixed_ = 0;  // what the ditherer holds whatever the slab height
   MixtureGrid mixtures_;
   std::vector<std::uint8_t> slots_;
   tbb::enumerable_thread_specific<LayerScratch> scratch_;
@@ -461,6 +529,7 @@ SlabPlan planSlabs(std::size_t totalBudgetBytes, std::size_t fixedBytes, std::si
   // The first slice alone: a second layer would double its volume phase
   // and gain nothing, since dithering a layer is serial.
   plan.firstSlabLayers = 1;
+  plan.targetBytes = target;
   return plan;
 }
 

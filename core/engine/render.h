@@ -100,6 +100,8 @@ struct SlabPlan {
   int firstSlabLayers = 1;
   int slabLayers = 1;
   std::size_t bytesPerLayer = 0;
+  // The working size slabs aim at, within the budget.
+  std::size_t targetBytes = 0;
 };
 // `fixedBytes` is memory the slabs share the budget with (per-thread scratch).
 SlabPlan planSlabs(std::size_t totalBudgetBytes, std::size_t fixedBytes, std::size_t bytesPerLayer, int layerCount,

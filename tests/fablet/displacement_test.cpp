@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 #include <glm/geometric.hpp>
@@ -386,6 +387,25 @@ TEST(Displacement, TheInsectInAmberKeepsItsDisplacedShapeByPriority) {
   EXPECT_EQ(insectAgrees, voxels);
   EXPECT_EQ(amberAgrees, voxels);
   EXPECT_EQ(both.sink->count(2), insect.sink->count(2));
+}
+
+TEST(Displacement, SlabsGiveTheirLayersToTheInsectsBandAndPrintTheSame) {
+  // Under a tight budget the insect's band of micro geometry takes much of
+  // the slabs' room: through its wings they are a few layers, where below
+  // it they are tens, and the print is the same as with room to spare.
+  const world::FabWorld w = amber(true, true);
+  const auto placed = engine::placeObjects(w, engine::frameOf(w.printer), runtime()->stageFactory());
+  ASSERT_EQ(placed[0].name, "insect");
+  const int insectFrom = placed[0].bounds.layerLo, insectTo = placed[0].bounds.layerHi;
+  const Rendered roomy = test::renderThreshold(w);
+  const Rendered tight = test::renderThreshold(w, std::size_t(8) << 20);
+  EXPECT_EQ(tight.sink->layers(), roomy.sink->layers());
+  int below = 0, through = std::numeric_limits<int>::max();
+  for (const auto [first, count] : tight.sink->slabs()) {
+    if (first + count <= insectFrom) below = std::max(below, count);
+    if (first < insectTo && first + count > insectFrom) through = std::min(through, count);
+  }
+  EXPECT_GT(below, 4 * through) << "slabs below the insect hold " << below << " layers, through it " << through;
 }
 
 }  // namespace

@@ -76,6 +76,7 @@ class MemorySink final : public output::SliceSink {
  public:
   void begin(const output::PrintInfo& info) override { info_ = info; }
   void consume(std::span<const output::Slice> slices) override {
+    if (!slices.empty()) slabs_.push_back({slices.front().layer, static_cast<int>(slices.size())});
     for (const auto& s : slices) {
       layers_[s.layer].assign(s.slots.begin(), s.slots.end());
       for (auto v : s.slots) ++counts_[v];
@@ -86,6 +87,8 @@ class MemorySink final : public output::SliceSink {
   std::int64_t count(int slot) const { return counts_.count(slot) ? counts_.at(slot) : 0; }
   const output::PrintInfo& info() const { return info_; }
   const std::map<int, std::vector<std::uint8_t>>& layers() const { return layers_; }
+  // Each slab the engine streamed: its first layer and its layer count.
+  const std::vector<std::pair<int, int>>& slabs() const { return slabs_; }
   // Slot of build-volume voxel (i, j, k), 0 outside the slices.
   int at(int i, int j, int k) const {
     const int x = i - int(info_.originVoxel[0]), y = j - int(info_.originVoxel[1]);
@@ -99,6 +102,7 @@ class MemorySink final : public output::SliceSink {
   output::RenderStats stats_;
   std::map<int, std::vector<std::uint8_t>> layers_;
   std::map<int, std::int64_t> counts_;
+  std::vector<std::pair<int, int>> slabs_;
 };
 
 inline double voxelVolumeMm3(const world::Printer& p) { return p.voxelSizeMm(0) * p.voxelSizeMm(1) * p.voxelSizeMm(2); }
