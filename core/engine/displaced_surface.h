@@ -55,8 +55,10 @@ class DisplacedSurface {
   // The displaced micro triangles that can cut layers [first, last], one
   // piece per patch, read in place from the patches (a band of a flat part
   // can hold millions of them, too many to copy). Calls come in
-  // increasing, non-overlapping layer order; the pieces stay valid until
-  // finishBand.
+  // increasing layer order, each after finishBand for the layer before its
+  // first: a band may start inside the last one when a slab ended early
+  // (its patches that reach on are still held); the pieces stay valid
+  // until finishBand.
   const std::vector<const voxel::FixedMesh*>& trianglesFor(int first, int last);
   // Called once layers up to `last` are voxelized: drops the patches the
   // stream has passed.
