@@ -6,12 +6,15 @@
 // 300 DPI. Writes one JSON object; run once per size, since peak RSS is
 // per process (bench/render/run.sh and run_fablets.sh run the sizes).
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include <CLI/CLI.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -58,20 +61,35 @@ void scaleWorld(openfab::world::FabWorld& w, double sizeMm) {
   w.printer.buildVolumeMm = {room, room, room};
 }
 
-}  // namespace
+// A new folder for the slices, so that benchmarks run side by side do not
+// write into (and remove) each other's.
+std::filesystem::path freshSliceFolder() {
+  std::string pattern = (std::filesystem::temp_directory_path() / "openfab-bench-slices-XXXXXX").string();
+  if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot make a slice folder in " + pattern);
+  return pattern;
+}
 
-int main(int argc, char** argv) {
+// Removes the slice folder however the run ends.
+struct RemovedAfter {
+  std::filesystem::path folder;
+  ~RemovedAfter() {
+    std::error_code ignored;
+    if (!folder.empty()) std::filesystem::remove_all(folder, ignored);
+  }
+};
+
+int run(int argc, char** argv) {
   CLI::App app{"OpenFab render benchmark"};
   double heightIn = 3;
   std::string mesh = std::string(OPENFAB_SOURCE_DIR) + "/samples/meshes/armadillo-closed-29k.obj";
-  std::string out = "/tmp/openfab-bench-slices";
+  std::string out;
   std::string json;
   bool discard = false;
   int threads = 0;
   std::string fablet, uniforms = "{}", dither;
   app.add_option("--height-in", heightIn, "Print height in inches");
   app.add_option("--mesh", mesh, "Mesh file");
-  app.add_option("--out", out, "Slice folder (removed afterwards)");
+  app.add_option("--out", out, "Slice folder, removed afterwards (default: a new one in the temporary folder)");
   app.add_option("--json", json, "Write the result here (default: stdout)");
   app.add_option("--threads", threads, "Threads (0: all)");
   app.add_flag("--discard", discard, "Count voxels instead of writing PNGs (classification alone)");
@@ -118,11 +136,11 @@ int main(int argc, char** argv) {
     stats = engine::render(w, options, sink, &ledger);
     occupied = sink.occupied;
   } else {
+    const RemovedAfter slicesGo{out.empty() ? freshSliceFolder() : std::filesystem::path(out)};
     output::PngStackOptions png;
-    png.directory = out;
+    png.directory = slicesGo.folder;
     output::PngStackSink sink(png);
     stats = engine::render(w, options, sink, &ledger);
-    std::filesystem::remove_all(out);
   }
   // CPU seconds of the whole process: throughput per core that does not
   // depend on what else the machine is running.
@@ -156,4 +174,15 @@ int main(int argc, char** argv) {
   if (json.empty()) std::printf("%s\n", result.dump(2).c_str());
   else writeFileAtomically(json, result.dump(2) + "\n");
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "openfab_bench_render: %s\n", e.what());
+    return 1;
+  }
 }
