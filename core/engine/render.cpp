@@ -396,6 +396,11 @@ class PrintSession::Impl {
       }, tbb::simple_partitioner());
       for (auto& a : working)
         if (a.object->displaced) a.object->displaced->finishBand(slab_.firstLayer + z1 - 1);
+      // The band's passed patches were freed among those it keeps, in
+      // blocks too small for the allocator to give back on its own. Handed
+      // back now, the pages do not sit beside the next step's layers: on the
+      // 12-inch insect's wings they were 50 MB of the slab's peak.
+      if (displaced) returnFreeMemory();
     }
 
     for (std::size_t k = 0; k < working.size(); ++k) {

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
+#include "core/common/memory.h"
 #include "core/tessellate/displaced_patches.h"
 
 namespace openfab::fablet {
@@ -281,11 +282,17 @@ void DisplacedNearest::evict() {
   for (std::uint32_t id = 0; id < resident_.size(); ++id)
     if (resident_[id] && lastUsed_[id] < generation_) idle.push_back(id);
   std::sort(idle.begin(), idle.end(), [&](auto a, auto b) { return std::tie(lastUsed_[a], a) < std::tie(lastUsed_[b], b); });
+  if (idle.empty()) return;
   for (std::uint32_t id : idle) {
     if (residentBytes_ <= cacheBytes_ / 4 * 3) break;
     residentBytes_ -= resident_[id]->bytes();
     resident_[id].reset();
   }
+  // The patches that take their place come in other sizes, and what of
+  // the freed blocks they do not reuse stays resident: on the 6-inch
+  // Spikes, 40 MB of the peak. Eviction goes down to three quarters of the
+  // cap, so this runs seldom.
+  returnFreeMemory();
 }
 
 void DisplacedNearest::search(const glm::vec3& p, const glm::vec3& centre,
