@@ -60,12 +60,23 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
   // patch cache would displace them again for every layer (the 60 mm
   // MagicPostcard: 129 s in layer order, 21.5 s in row order). Within a band
   // queries stay near their layer, and layer order measured 6 % faster
-  // (Spikes at 6 inches).
+  // (Spikes at 6 inches). Alternate layers go through their rows in
+  // opposite directions, so a layer starts where the last one ended, among
+  // the patches the cache used last: a layer of the 12-inch Spikes reaches
+  // more displaced patches than the cache holds, and in one direction each
+  // layer found those it needed first evicted (slices 1-200 displaced 14.5
+  // GB of patches; 8.9 GB in alternate directions, 52.5 -> 42.3 s).
   std::vector<std::size_t> order(batch.spans.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   if (nearest_ && !std::isfinite(use_.exactness.band))
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return batch.spans[a].row < batch.spans[b].row;
+    });
+  else if (nearest_)
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      const engine::VoxelSpan &p = batch.spans[a], &q = batch.spans[b];
+      if (p.layer != q.layer) return p.layer < q.layer;
+      return ((batch.slab.firstLayer + p.layer) & 1) ? p.row > q.row : p.row < q.row;
     });
   for (std::size_t s : order) {
     const engine::VoxelSpan& span = batch.spans[s];
