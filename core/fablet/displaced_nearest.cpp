@@ -282,16 +282,21 @@ void DisplacedNearest::evict() {
   for (std::uint32_t id = 0; id < resident_.size(); ++id)
     if (resident_[id] && lastUsed_[id] < generation_) idle.push_back(id);
   std::sort(idle.begin(), idle.end(), [&](auto a, auto b) { return std::tie(lastUsed_[a], a) < std::tie(lastUsed_[b], b); });
-  if (idle.empty()) return;
+  const std::size_t before = residentBytes_;
   for (std::uint32_t id : idle) {
     if (residentBytes_ <= cacheBytes_ / 4 * 3) break;
     residentBytes_ -= resident_[id]->bytes();
     resident_[id].reset();
   }
-  // The patches that take their place come in other sizes, and what of
-  // the freed blocks they do not reuse stays resident: on the 6-inch
-  // Spikes, 40 MB of the peak. Eviction goes down to three quarters of the
-  // cap, so this runs seldom.
+  // The patches that take the evicted ones' place come in other sizes, and
+  // what of the freed blocks they do not reuse stays resident: on the
+  // 6-inch Spikes, 23 MB of the peak. Pages go back once a cache's worth
+  // has been evicted: the refill touches them again, and where the cache
+  // churns (the 12-inch Spikes, about once a layer) a trim at every
+  // eviction cost 14 % for 16 MB.
+  freedSinceTrim_ += before - residentBytes_;
+  if (freedSinceTrim_ < cacheBytes_) return;
+  freedSinceTrim_ = 0;
   returnFreeMemory();
 }
 

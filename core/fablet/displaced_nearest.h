@@ -129,6 +129,7 @@ class DisplacedNearest final : public NearestIndex {
   std::vector<std::uint64_t> lastUsed_;                   // prepare() generation per patch
   std::uint64_t generation_ = 0;
   std::size_t residentBytes_ = 0;
+  std::size_t freedSinceTrim_ = 0;  // by evict since it last gave pages back
   std::uint64_t displaced_ = 0;
 };
 
