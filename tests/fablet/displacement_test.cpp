@@ -401,7 +401,7 @@ TEST(Displacement, SlabsGiveTheirLayersToTheInsectsBandAndPrintTheSame) {
   const Rendered tight = test::renderThreshold(w, std::size_t(8) << 20);
   EXPECT_EQ(tight.sink->layers(), roomy.sink->layers());
   int below = 0, through = std::numeric_limits<int>::max();
-  for (const auto [first, count] : tight.sink->slabs()) {
+  for (const auto& [first, count] : tight.sink->slabs()) {
     if (first + count <= insectFrom) below = std::max(below, count);
     if (first < insectTo && first + count > insectFrom) through = std::min(through, count);
   }
