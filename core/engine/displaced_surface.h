@@ -79,12 +79,10 @@ class DisplacedSurface {
   // Points whose displacement was longer than the bound and was clamped.
   std::int64_t clampedPoints() const { return clamped_; }
   // Memory held: the micro geometry of the patches in use, and the queue
-  // of pieces waiting (its buffer, which grows by doubling).
-  std::size_t bytes() const { return microBytes() + pending_.capacity() * sizeof(PendingPatch); }
-  // The micro geometry alone, with the patches' own records.
-  std::size_t microBytes() const {
-    return cachedBytes_ + active_.size() * sizeof(ActivePatch) + pieces_.capacity() * sizeof(pieces_[0]);
-  }
+  // of pieces waiting.
+  std::size_t bytes() const { return microBytes() + pending_.size() * sizeof(PendingPatch); }
+  // The micro geometry alone.
+  std::size_t microBytes() const { return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]); }
 
  private:
   // A patch the stream has reached: its displaced micro geometry, kept
@@ -148,11 +146,7 @@ class DisplacedSurface {
   std::vector<std::uint32_t> order_;  // base triangles by first reachable layer
   std::vector<int> firstLayer_;       // of each base triangle
   std::size_t next_ = 0;
-  // The queue, with its buffer's capacity for bytes().
-  struct PendingQueue : std::priority_queue<PendingPatch, std::vector<PendingPatch>, LaterPending> {
-    std::size_t capacity() const { return c.capacity(); }
-  };
-  PendingQueue pending_;
+  std::priority_queue<PendingPatch, std::vector<PendingPatch>, LaterPending> pending_;
   tessellate::PatchMaker patchMaker_;  // makes the patches of pending_'s paths
   std::uint64_t pendingOrder_ = 0;
   std::deque<ActivePatch> active_;
