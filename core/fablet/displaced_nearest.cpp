@@ -314,11 +314,12 @@ void DisplacedNearest::search(const glm::vec3& p, const glm::vec3& centre,
 void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const {
   constexpr int kChain = 1 << OctantGrid::kCellBits;
   MicroHit previous;
+  OctantGrid::RowWalk row(grid_, first.y, first.z);
   // Replays the chain from the cell boundary before the run's start.
   for (int x = first.x - (first.x & (kChain - 1)); x < first.x + int(out.size()); ++x) {
     const glm::ivec3 v(x, first.y, first.z);
     const glm::vec3 p = grid_.voxelCentre(v);
-    const OctantGrid::Octant& o = grid_.octant(v);
+    const OctantGrid::Octant& o = row.at(x);
     if (o.settled) {
       previous = {};
       if (x >= first.x) out[x - first.x] = o.settledAt(p);

@@ -61,9 +61,10 @@ void NearestCells::build(const glm::ivec3& cell, float& bound) {
 }
 
 void NearestCells::queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const {
+  OctantGrid::RowWalk row(grid_, first.y, first.z);
   for (std::size_t i = 0; i < out.size(); ++i) {
     const glm::ivec3 v = first + glm::ivec3(int(i), 0, 0);
-    const OctantGrid::Octant& oct = grid_.octant(v);
+    const OctantGrid::Octant& oct = row.at(v.x);
     if (oct.settled) {
       out[i] = oct.settledAt(grid_.voxelCentre(v));
       continue;

@@ -74,8 +74,7 @@ void OctantGrid::forRows(const std::vector<glm::ivec3>& cells,
 }
 
 const OctantGrid::Octant& OctantGrid::octant(const glm::ivec3& v) const {
-  constexpr int b = kCellBits - 1;
-  return cell(v >> kCellBits).octants[((v.x >> b) & 1) | ((v.y >> b) & 1) << 1 | ((v.z >> b) & 1) << 2];
+  return cell(v >> kCellBits).octants[octantIndex(v)];
 }
 
 std::size_t OctantGrid::bytes() const {

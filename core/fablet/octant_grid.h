@@ -70,6 +70,27 @@ class OctantGrid {
   // The octant holding voxel v.
   const Octant& octant(const glm::ivec3& v) const;
 
+  // The octants of a run of voxels along x, in order: each cell is looked
+  // up once, not once per voxel (the lookups were 2.5 % of the 3-inch
+  // Spikes' render).
+  class RowWalk {
+   public:
+    RowWalk(const OctantGrid& grid, int y, int z) : grid_(grid), y_(y), z_(z) {}
+    const Octant& at(int x) {
+      if (!cell_ || (x >> kCellBits) != cellX_) {
+        cellX_ = x >> kCellBits;
+        cell_ = &grid_.cell(glm::ivec3(x, y_, z_) >> kCellBits);
+      }
+      return cell_->octants[octantIndex({x, y_, z_})];
+    }
+
+   private:
+    const OctantGrid& grid_;
+    int y_, z_;
+    int cellX_ = 0;
+    const Cell* cell_ = nullptr;
+  };
+
   // Centres in printer mm: of a voxel, and of a cell (the corner its
   // middle voxels share).
   glm::vec3 voxelCentre(const glm::ivec3& v) const;
@@ -82,6 +103,11 @@ class OctantGrid {
 
  private:
   static std::uint64_t key(const glm::ivec3& cell);
+  // Which of its cell's octants holds voxel v.
+  static int octantIndex(const glm::ivec3& v) {
+    constexpr int b = kCellBits - 1;
+    return ((v.x >> b) & 1) | ((v.y >> b) & 1) << 1 | ((v.z >> b) & 1) << 2;
+  }
 
   voxel::VoxelFrame frame_;
   float halfDiagonal_;
