@@ -177,20 +177,31 @@ void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolera
   Entry stack[64];
   int top = 0;
   stack[top++] = {0, 0.0f};
+  float limit = limit2;  // squared, as best.distance stands
   while (top > 0) {
     const Entry e = stack[--top];
-    if (e.distance2 > limitSquared(best.distance, tolerance)) continue;
+    if (e.distance2 > limit) continue;
     const Node& n = nodes_[e.node];
     if (n.count > 0) {
-      for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
-        test(p, patch, i, best, std::sqrt(limitSquared(best.distance, tolerance)));
+      float bound = std::sqrt(limit);
+      for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+        const float before = best.distance;
+        test(p, patch, i, best, bound);
+        if (best.distance != before) {
+          limit = limitSquared(best.distance, tolerance);
+          bound = std::sqrt(limit);
+        }
+      }
       continue;
     }
-    // Nearer child last, so it is searched first and tightens the bound.
+    // Nearer child last, so it is searched first and tightens the bound; a
+    // child already out of reach is not pushed.
     const float d0 = boxDistanceSquared(p, nodes_[n.first].lo, nodes_[n.first].hi);
     const float d1 = boxDistanceSquared(p, nodes_[n.first + 1].lo, nodes_[n.first + 1].hi);
-    stack[top++] = d0 <= d1 ? Entry{n.first + 1, d1} : Entry{n.first, d0};
-    stack[top++] = d0 <= d1 ? Entry{n.first, d0} : Entry{n.first + 1, d1};
+    const Entry nearer = d0 <= d1 ? Entry{n.first, d0} : Entry{n.first + 1, d1};
+    const Entry farther = d0 <= d1 ? Entry{n.first + 1, d1} : Entry{n.first, d0};
+    if (farther.distance2 <= limit) stack[top++] = farther;
+    if (nearer.distance2 <= limit) stack[top++] = nearer;
   }
 }
 
