@@ -60,6 +60,19 @@ for r in runs:
             f"{per_slice * 1000:.0f} ms" if per_slice else "n/a", r["wall_seconds"],
             r["voxels_per_second"] / 1e6, r["peak_rss_bytes"] >> 20,
             f"{r['voxels_per_second'] / THESIS[thesis]:.0f}x the {thesis}" if thesis else ""))
+first = load("first_slice.json")
+if first:
+    # Runs of slice 1 alone, by workload: the median and the spread.
+    by = {}
+    for r in first["runs"]:
+        by.setdefault((r["benchmark"], r["height_in"]), []).append(r)
+    lines += ["", "Time to the first slice, rendering slice 1 alone (bench/render/run_first_slices.sh; "
+              "target 1 s at 12 inches):", "",
+              "| workload | size | runs | first slice, median | fastest | slowest | peak RSS |", "|---|---|---|---|---|---|---|"]
+    for (name, size), rs in sorted(by.items()):
+        t = sorted(r["first_slice_seconds"] for r in rs)
+        lines.append(f"| {name} | {size:g} in | {len(t)} | {t[len(t) // 2]:.2f} s | {t[0]:.2f} s | {t[-1]:.2f} s | "
+                     f"{max(r['peak_rss_bytes'] for r in rs) >> 20} MB |")
 lines += ["", "Thesis, for comparison: " + ", ".join(
     f"{k} {v / 1e6:.2f} M voxels/s" for k, v in THESIS.items()) + " (target: 100 times these).", ""]
 

@@ -15,9 +15,4 @@ for size in ${sizes[@]}; do
   "$bin" --height-in "$size" --json "$tmp/png_$size.json"
 done
 mkdir -p "$root/bench/results"
-python3 - "$tmp" "$root/bench/results/render.json" <<'PY'
-import json, os, sys
-runs = [json.load(open(os.path.join(sys.argv[1], f))) for f in sorted(os.listdir(sys.argv[1]))]
-json.dump({"runs": runs}, open(sys.argv[2], "w"), indent=2)
-print(json.dumps(runs, indent=1))
-PY
+"$root/bench/render/merge_runs.py" "$tmp" "$root/bench/results/render.json"

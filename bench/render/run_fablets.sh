@@ -18,7 +18,7 @@ build="${1:-$root/build}"
 shift || true
 sizes=("${@:-3 6 12}")
 bin="$build/bench/render/openfab_bench_render"
-fablets="$root/samples/fablets"
+source "$root/bench/render/workloads.sh"
 shell='{"skin": "a", "core": "b", "shell": 1.0, "grading": 2.0}'
 marble='{"light": "a", "dark": "b", "scale": 0.35, "distortion": 5.0}'
 tmp="$(mktemp -d)"
@@ -27,18 +27,11 @@ for size in 3 6; do
     --json "$tmp/shell_png_$size.json"
 done
 "$bin" --height-in 3 --fablet "$fablets/Marble.ofl" --uniforms "$marble" --discard --json "$tmp/marble_discard_3.json"
-spikes='{"light": "a", "dark": "b", "core": "a", "height": 0.8, "period": 2.0, "stripe": 3.0, "depth": 0.8}'
 for size in ${sizes[@]}; do
-  "$bin" --height-in "$size" --lift-mm 1 --fablet "$fablets/Spikes.ofl" --uniforms "$spikes" --dither floyd-steinberg \
-    --json "$tmp/spikes_png_$size.json"
-  for world in insect-in-amber marble-table; do
+  "$bin" --height-in "$size" "${spikes_args[@]}" --json "$tmp/spikes_png_$size.json"
+  for world in "${world_samples[@]}"; do
     "$bin" --height-in "$size" --world "$root/samples/$world.fab" --json "$tmp/world_${world}_$size.json"
   done
 done
 mkdir -p "$root/bench/results"
-python3 - "$tmp" "$root/bench/results/fablet.json" <<'PY'
-import json, os, sys
-runs = [json.load(open(os.path.join(sys.argv[1], f))) for f in sorted(os.listdir(sys.argv[1]))]
-json.dump({"runs": runs}, open(sys.argv[2], "w"), indent=2)
-print(json.dumps(runs, indent=1))
-PY
+"$root/bench/render/merge_runs.py" "$tmp" "$root/bench/results/fablet.json"

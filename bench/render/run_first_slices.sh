@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Time to the first slice of the Table 7.1 workloads at one size (default
+# 12 inches, where the target is 1 s), three runs each, rendering slice 1
+# alone: placement and the first slab are what a whole run does before
+# its first slice, and a whole 12-inch run takes up to three quarters of
+# an hour on a slow machine. Writes bench/results/first_slice.json.
+#   bench/render/run_first_slices.sh [BUILD_DIR] [SIZE]
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+build="${1:-$root/build}"
+size="${2:-12}"
+bin="$build/bench/render/openfab_bench_render"
+source "$root/bench/render/workloads.sh"
+tmp="$(mktemp -d)"
+for run in 1 2 3; do
+  "$bin" --height-in "$size" --slices 1:1 "${spikes_args[@]}" --json "$tmp/spikes_png_${size}_$run.json"
+  for world in "${world_samples[@]}"; do
+    "$bin" --height-in "$size" --slices 1:1 --world "$root/samples/$world.fab" --json "$tmp/world_${world}_${size}_$run.json"
+  done
+done
+mkdir -p "$root/bench/results"
+"$root/bench/render/merge_runs.py" "$tmp" "$root/bench/results/first_slice.json"
