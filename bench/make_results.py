@@ -19,10 +19,16 @@ def load(name):
 
 
 def cpu():
+    # A virtual machine may name only the vendor ("AMD EPYC"); the family
+    # and model then say which generation it is.
     try:
+        fields = {}
         for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
-            if line.startswith("Model name"):
-                return line.split(":", 1)[1].strip()
+            key, _, value = line.partition(":")
+            fields[key.strip()] = value.strip()
+        if "Model name" in fields:
+            return "{} (family {}, model {})".format(fields["Model name"], fields.get("CPU family", "?"),
+                                                    fields.get("Model", "?"))
     except OSError:
         pass
     return platform.processor() or "unknown"
@@ -109,13 +115,14 @@ if jump:
 dither = load("dither.json")
 if dither:
     lines += ["## Dithering", "", "See `bench/results/dither.json` and docs/dithering.md "
-              "(per method, slab and thread count, before and after).", ""]
+              "(per method, slab and thread count, before and after). The suite does not run "
+              "`bench/dither`: these runs carry their own dates, and may come from another machine.", ""]
     # The latest full run of every method (each entry notes what changed).
     latest = dither.get("dense_gather") or dither.get("tile_dithering")
     if latest:
         run = latest["run"]
         lines += [f"Graded slab {run['slab']['nx']} x {run['slab']['ny']} x {run['slab']['layers']}, "
-                  f"{run['threads']} threads (same run):", "",
+                  f"{run['threads']} threads (same run, {latest['date']}):", "",
                   "| method | Mvoxel/s | 1 thread | ditherer MB |", "|---|---|---|---|"]
         for m in run["slabs"][0]["dither"]:
             lines.append(f"| {m['method']} | {m['voxels_per_second'] / 1e6:.1f} | "
@@ -124,7 +131,7 @@ if dither:
     fea = dither.get("fea")
     if fea:
         a = fea["after"]
-        lines += [f"FEA (matrix-free, block-Jacobi CG): the 4,800-element bar in {a['fea_bar_4800']['seconds']:.2f} s "
+        lines += [f"FEA (matrix-free, block-Jacobi CG; {fea['date']}): the 4,800-element bar in {a['fea_bar_4800']['seconds']:.2f} s "
                   f"({a['fea_bar_4800']['iterations']} iterations), the 100k-element part in "
                   f"{a['fea_part_100k']['seconds']:.1f} s ({a['fea_part_100k']['iterations']} iterations); "
                   f"before: {fea['before']['fea_bar_4800_seconds']:.2f} s and {fea['before']['fea_part_100k_seconds']:.1f} s.", ""]
