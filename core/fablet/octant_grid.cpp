@@ -73,10 +73,6 @@ void OctantGrid::forRows(const std::vector<glm::ivec3>& cells,
   });
 }
 
-const OctantGrid::Octant& OctantGrid::octant(const glm::ivec3& v) const {
-  return cell(v >> kCellBits).octants[octantIndex(v)];
-}
-
 std::size_t OctantGrid::bytes() const {
   std::size_t n = cells_.size() * (sizeof(Cell) + 64);  // 64: the map's node
   for (const auto& [key, cell] : cells_) {

@@ -67,12 +67,9 @@ class OctantGrid {
 
   Cell& cell(const glm::ivec3& c) { return cells_.at(key(c)); }
   const Cell& cell(const glm::ivec3& c) const { return cells_.at(key(c)); }
-  // The octant holding voxel v.
-  const Octant& octant(const glm::ivec3& v) const;
-
-  // The octants of a run of voxels along x, in order: each cell is looked
-  // up once, not once per voxel (the lookups were 2.5 % of the 3-inch
-  // Spikes' render).
+  // The octants holding a run of voxels along x, in order: each cell is
+  // looked up once, not once per voxel (the lookups were 2.5 % of the
+  // 3-inch Spikes' render).
   class RowWalk {
    public:
     RowWalk(const OctantGrid& grid, int y, int z) : grid_(grid), y_(y), z_(z) {}
