@@ -1,5 +1,7 @@
 #include "core/dither/ditherer.h"
 
+#include <algorithm>
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -12,15 +14,17 @@ namespace openfab::dither {
 
 engine::MaterialSlot largestShare(const engine::MixtureGrid& mixtures, std::size_t v) {
   const auto materials = mixtures.materials(v);
-  const auto quantities = mixtures.quantities(v);
-  engine::MaterialSlot best = 0;
-  float bestQ = -1;
-  for (std::size_t i = 0; i < materials.size(); ++i)
+  if (materials.size() <= 1) return materials.empty() ? 0 : materials[0];
+  // Shares compare in their integer units, which order as the quantities do.
+  const engine::Shares shares = mixtures.quantities(v);
+  engine::MaterialSlot best = materials[0];
+  std::uint32_t bestUnits = shares.units(0);
+  for (std::size_t i = 1; i < materials.size(); ++i)
     // Ties go to the lower slot so the answer does not depend on the order
     // in which the volume stage listed the materials.
-    if (quantities[i] > bestQ || (quantities[i] == bestQ && materials[i] < best)) {
+    if (const std::uint32_t u = shares.units(i); u > bestUnits || (u == bestUnits && materials[i] < best)) {
       best = materials[i];
-      bestQ = quantities[i];
+      bestUnits = u;
     }
   return best;
 }
@@ -29,7 +33,15 @@ void ThresholdDitherer::ditherSlab(const engine::MixtureGrid& mixtures, const Sl
                                    std::span<std::uint8_t> slots) {
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slots.size(), 1 << 16),
                     [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t v = r.begin(); v != r.end(); ++v) slots[v] = largestShare(mixtures, v);
+                      // Void comes in long runs (most of a print's box), skipped a
+                      // word of counts at a time.
+                      for (std::size_t v = r.begin(); v != r.end();) {
+                        const std::size_t solid = mixtures.nextSolid(v, r.end());
+                        std::fill(slots.begin() + v, slots.begin() + solid, std::uint8_t(0));
+                        if (solid == r.end()) break;
+                        slots[solid] = largestShare(mixtures, solid);
+                        v = solid + 1;
+                      }
                     });
 }
 
