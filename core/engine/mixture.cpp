@@ -60,7 +60,7 @@ void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, st
   count_[v] = static_cast<std::uint8_t>(n);
 }
 
-std::size_t MixtureGrid::nextSolid(std::size_t v, std::size_t end) const {
+std::size_t MixtureGrid::skipVoid(std::size_t v, std::size_t end) const {
   const std::uint8_t* count = count_.data();
   for (; v < end && v % 8 != 0; ++v)
     if (count[v]) return v;

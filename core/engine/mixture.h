@@ -75,7 +75,11 @@ class MixtureGrid {
   int size(std::size_t v) const { return count_[v]; }
   // The first voxel in [v, end) that is not void, or end. Skips void a
   // word at a time: scans over a print's empty space cost next to nothing.
-  std::size_t nextSolid(std::size_t v, std::size_t end) const;
+  // Inline for the common answer, v itself: scans over dense parts ask
+  // once per voxel.
+  std::size_t nextSolid(std::size_t v, std::size_t end) const {
+    return v < end && count_[v] ? v : skipVoid(v, end);
+  }
   std::span<const MaterialSlot> materials(std::size_t v) const {
     return {slots_.data() + v * capacity_, count_[v]};
   }
@@ -94,6 +98,8 @@ class MixtureGrid {
   void fillSingle(std::size_t begin, std::size_t end, MaterialSlot material);
 
  private:
+  // nextSolid's scan past void.
+  std::size_t skipVoid(std::size_t v, std::size_t end) const;
   // Shares stored per voxel: all but the last.
   std::size_t stored() const { return std::size_t(capacity_ - 1); }
 
