@@ -164,9 +164,10 @@ void PatchGeometry::test(const glm::vec3& p, std::uint32_t patch, std::uint32_t 
 
 void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolerance, MicroHit& best) const {
   if (triangles_.empty()) return;
-  const float limit2 = limitSquared(best.distance, tolerance);
-  if (boxDistanceSquared(p, nodes_[0].lo, nodes_[0].hi) > limit2) return;
-  if (prismDistance(p) > std::sqrt(limit2)) return;
+  // Squared, as best.distance stands; it tightens as the search improves it.
+  float limit = limitSquared(best.distance, tolerance);
+  if (boxDistanceSquared(p, nodes_[0].lo, nodes_[0].hi) > limit) return;
+  if (prismDistance(p) > std::sqrt(limit)) return;
   // Each entry keeps its box's squared distance, computed when its parent
   // ordered the children: the bound tightens while it waits, so it is
   // compared again when it comes off the stack.
@@ -177,7 +178,6 @@ void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolera
   Entry stack[64];
   int top = 0;
   stack[top++] = {0, 0.0f};
-  float limit = limit2;  // squared, as best.distance stands
   while (top > 0) {
     const Entry e = stack[--top];
     if (e.distance2 > limit) continue;
