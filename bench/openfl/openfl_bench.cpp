@@ -51,7 +51,7 @@ VolumeRun prepare(gpu::Device& device, const openfl::CompiledFablet& fablet, int
   description.spirv = fablet.volume->spirv;
   description.pushConstantBytes = stage["push_constant_bytes"];
   for (const auto& b : stage["bindings"]) {
-    description.bindings.push_back(b["kind"] == "uniform" ? gpu::BindingKind::Uniform : gpu::BindingKind::Storage);
+    description.bindings.push_back(gpu::bindingKindNamed(b["kind"].get<std::string>()));
     std::uint32_t words = b.value("element_words", 0u);
     run.buffers.push_back(device.createBuffer(words ? words * 4 * voxels : b["role"] == "uniforms" ? uniforms.size() : 64));
   }

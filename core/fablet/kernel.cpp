@@ -20,7 +20,7 @@ Kernel::Kernel(std::shared_ptr<gpu::Device> device, const openfl::CompiledFablet
   for (const auto& b : stage.at("bindings")) {
     const std::string role = b.at("role");
     const std::uint32_t words = b.value("element_words", 0u);
-    description.bindings.push_back(b.at("kind") == "uniform" ? gpu::BindingKind::Uniform : gpu::BindingKind::Storage);
+    description.bindings.push_back(gpu::bindingKindNamed(b.at("kind").get<std::string>()));
     roles_.push_back(role);
     elementWords_.push_back(words);
     // Whole-buffer roles: the status words, the uniforms, the texels. A

@@ -1,5 +1,6 @@
 #include "core/gpu/compute_pipeline.h"
 
+#include <stdexcept>
 
 #include "core/gpu/gpu_error.h"
 #include "core/gpu/vk_struct.h"
@@ -7,16 +8,28 @@
 namespace openfab::gpu {
 namespace {
 
-VkDescriptorType descriptorType(BindingKind kind) {
-  return kind == BindingKind::Uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-}
-
 template <class T>
 void appendBytes(std::string& key, const T* data, std::size_t count) {
   key.append(reinterpret_cast<const char*>(data), count * sizeof(T));
 }
 
 }  // namespace
+
+VkDescriptorType descriptorType(BindingKind kind) {
+  switch (kind) {
+    case BindingKind::Uniform: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    case BindingKind::Storage: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    case BindingKind::UniformTexel: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+  }
+  return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
+BindingKind bindingKindNamed(std::string_view name) {
+  if (name == "uniform") return BindingKind::Uniform;
+  if (name == "storage") return BindingKind::Storage;
+  if (name == "texel") return BindingKind::UniformTexel;
+  throw std::invalid_argument("unknown binding kind '" + std::string(name) + "'");
+}
 
 std::string PipelineDescription::cacheKey() const {
   std::string key;

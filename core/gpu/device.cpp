@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <deque>
 #include <stdexcept>
 #include <vector>
 
@@ -41,6 +42,35 @@ std::uint32_t hostMemoryType(VkPhysicalDevice physical) {
   if (chosen == memory.memoryTypeCount) throw NoDeviceError("device has no host-visible coherent memory");
   return chosen;
 }
+
+// The buffer views of one dispatch's texel bindings, destroyed with it.
+class TexelViews {
+ public:
+  explicit TexelViews(VkDevice device) : device_(device) {}
+  ~TexelViews() {
+    for (VkBufferView v : views_) vkDestroyBufferView(device_, v, nullptr);
+  }
+  TexelViews(const TexelViews&) = delete;
+  TexelViews& operator=(const TexelViews&) = delete;
+
+  // A view of `range` as uvec4 texels; the pointer stays valid (a deque
+  // never moves its elements).
+  const VkBufferView* create(const VkDescriptorBufferInfo& range) {
+    auto info = vkStruct<VkBufferViewCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO);
+    info.buffer = range.buffer;
+    info.format = kTexelFormat;
+    info.offset = range.offset;
+    info.range = range.range;
+    VkBufferView view = VK_NULL_HANDLE;
+    checkVk(vkCreateBufferView(device_, &info, nullptr, &view), "vkCreateBufferView");
+    views_.push_back(view);
+    return &views_.back();
+  }
+
+ private:
+  VkDevice device_;
+  std::deque<VkBufferView> views_;
+};
 
 }  // namespace
 
@@ -95,7 +125,8 @@ Buffer Device::createBuffer(std::size_t bytes) {
   auto info = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
   info.size = size;
   info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
-               VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+               VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
+               VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   VkBuffer buffer = VK_NULL_HANDLE;
   checkVk(vkCreateBuffer(device_, &info, nullptr, &buffer), "vkCreateBuffer");
@@ -143,23 +174,33 @@ void Device::checkBindings(const ComputePipeline& pipeline, std::span<const Buff
     if (b.binding >= kinds.size() || bound[b.binding] || b.buffer == nullptr)
       throw std::invalid_argument("binding " + std::to_string(b.binding) + " is unknown, repeated or null");
     bound[b.binding] = true;
-    const bool uniform = kinds[b.binding] == BindingKind::Uniform;
+    const BindingKind kind = kinds[b.binding];
+    const std::string name = "binding " + std::to_string(b.binding);
     if (b.elementBytes > 0) {
-      if (uniform) throw std::invalid_argument("uniform binding " + std::to_string(b.binding) + " cannot be per element");
+      if (kind == BindingKind::Uniform) throw std::invalid_argument("uniform " + name + " cannot be per element");
+      if (kind == BindingKind::UniformTexel && b.elementBytes % kTexelBytes != 0)
+        throw std::invalid_argument("texel " + name + " needs whole texels per element");
       if (b.buffer->size() < elementCount * b.elementBytes)
-        throw std::invalid_argument("binding " + std::to_string(b.binding) + " holds fewer than " +
-                                    std::to_string(elementCount) + " elements");
-    } else if (b.buffer->size() > (uniform ? info_.maxUniformBufferRange : info_.maxStorageBufferRange)) {
-      throw GpuError("binding " + std::to_string(b.binding) + " of " + std::to_string(b.buffer->size()) +
-                     " bytes exceeds the device's " + (uniform ? "maxUniformBufferRange" : "maxStorageBufferRange"));
+        throw std::invalid_argument(name + " holds fewer than " + std::to_string(elementCount) + " elements");
+      continue;
     }
+    const std::uint64_t range = kind == BindingKind::Uniform        ? info_.maxUniformBufferRange
+                                : kind == BindingKind::UniformTexel ? info_.maxTexelBufferElements * kTexelBytes
+                                                                    : info_.maxStorageBufferRange;
+    if (b.buffer->size() > range)
+      throw GpuError(name + " of " + std::to_string(b.buffer->size()) + " bytes exceeds the device's " +
+                     (kind == BindingKind::Uniform        ? "maxUniformBufferRange"
+                      : kind == BindingKind::UniformTexel ? "maxTexelBufferElements"
+                                                          : "maxStorageBufferRange"));
   }
   if (std::find(bound.begin(), bound.end(), false) != bound.end())
     throw std::invalid_argument("every binding of the pipeline must be bound");
 }
 
-void Device::reserveDescriptorSets(std::uint32_t sets, std::uint32_t uniforms, std::uint32_t storages) {
-  if (descriptorPool_ != VK_NULL_HANDLE && sets <= poolSets_ && uniforms <= poolUniforms_ && storages <= poolStorages_) {
+void Device::reserveDescriptorSets(std::uint32_t sets, const DescriptorCounts& descriptors) {
+  bool fits = descriptorPool_ != VK_NULL_HANDLE && sets <= poolSets_;
+  for (std::size_t k = 0; k < kBindingKinds; ++k) fits = fits && descriptors[k] <= poolDescriptors_[k];
+  if (fits) {
     checkVk(vkResetDescriptorPool(device_, descriptorPool_, 0), "vkResetDescriptorPool");
     return;
   }
@@ -167,13 +208,14 @@ void Device::reserveDescriptorSets(std::uint32_t sets, std::uint32_t uniforms, s
   descriptorPool_ = VK_NULL_HANDLE;
   // Grow geometrically so a sequence of larger dispatches rebuilds rarely.
   poolSets_ = std::max(sets, 2 * poolSets_);
-  poolUniforms_ = std::max({uniforms, 2 * poolUniforms_, 1u});
-  poolStorages_ = std::max({storages, 2 * poolStorages_, 1u});
-  VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, poolUniforms_},
-                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, poolStorages_}};
+  VkDescriptorPoolSize sizes[kBindingKinds];
+  for (std::size_t k = 0; k < kBindingKinds; ++k) {
+    poolDescriptors_[k] = std::max({descriptors[k], 2 * poolDescriptors_[k], 1u});
+    sizes[k] = {descriptorType(BindingKind(k)), poolDescriptors_[k]};
+  }
   auto info = vkStruct<VkDescriptorPoolCreateInfo>(VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO);
   info.maxSets = poolSets_;
-  info.poolSizeCount = 2;
+  info.poolSizeCount = std::uint32_t(kBindingKinds);
   info.pPoolSizes = sizes;
   checkVk(vkCreateDescriptorPool(device_, &info, nullptr, &descriptorPool_), "vkCreateDescriptorPool");
 }
@@ -187,19 +229,20 @@ void Device::dispatch(const ComputePipeline& pipeline, std::span<const BufferBin
                                 std::to_string(pipeline.pushConstantBytes() - kDispatchHeaderBytes) + " bytes");
   if (elementCount > 0xffffffffull) throw GpuError("a dispatch is limited to 2^32 - 1 elements");
 
-  std::vector<std::uint32_t> elementBytes;
-  for (const BufferBinding& b : bindings) elementBytes.push_back(b.elementBytes);
+  std::vector<ElementBuffer> elementBuffers;
+  for (const BufferBinding& b : bindings)
+    elementBuffers.push_back({b.elementBytes, pipeline.bindings()[b.binding] == BindingKind::UniformTexel});
   const DispatchLimits limits{info_.maxStorageBufferRange, info_.minStorageBufferOffsetAlignment,
-                              info_.maxComputeWorkGroupCount[0]};
-  const std::vector<DispatchChunk> chunks = planDispatch(elementCount, pipeline.localSize(), elementBytes, limits);
+                              info_.maxComputeWorkGroupCount[0], info_.maxTexelBufferElements * kTexelBytes,
+                              info_.minTexelBufferOffsetAlignment};
+  const std::vector<DispatchChunk> chunks = planDispatch(elementCount, pipeline.localSize(), elementBuffers, limits);
 
   std::lock_guard lock(dispatchMutex_);
   if (lost_->load()) throw GpuError("the device " + info_.name + " is unusable after an earlier dispatch timed out");
   const auto chunkCount = std::uint32_t(chunks.size());
-  std::uint32_t uniforms = 0;
-  for (const BufferBinding& b : bindings) uniforms += pipeline.bindings()[b.binding] == BindingKind::Uniform;
-  const auto storages = std::uint32_t(bindings.size()) - uniforms;
-  reserveDescriptorSets(chunkCount, uniforms * chunkCount, storages * chunkCount);
+  DescriptorCounts descriptors{};
+  for (const BufferBinding& b : bindings) descriptors[std::size_t(pipeline.bindings()[b.binding])] += chunkCount;
+  reserveDescriptorSets(chunkCount, descriptors);
 
   std::vector<VkDescriptorSetLayout> layouts(chunkCount, pipeline.setLayout());
   std::vector<VkDescriptorSet> sets(chunkCount);
@@ -209,23 +252,28 @@ void Device::dispatch(const ComputePipeline& pipeline, std::span<const BufferBin
   allocInfo.pSetLayouts = layouts.data();
   checkVk(vkAllocateDescriptorSets(device_, &allocInfo, sets.data()), "vkAllocateDescriptorSets");
 
+  // Texel views live until the dispatch has finished (or failed).
+  TexelViews views(device_);
   std::vector<VkDescriptorBufferInfo> infos;
   infos.reserve(std::size_t(chunkCount) * bindings.size());
   std::vector<VkWriteDescriptorSet> writes;
   for (std::uint32_t c = 0; c < chunkCount; ++c) {
     for (const BufferBinding& b : bindings) {
+      const BindingKind kind = pipeline.bindings()[b.binding];
+      VkDescriptorBufferInfo range{b.buffer->handle(), 0, VK_WHOLE_SIZE};
       if (b.elementBytes > 0)
-        infos.push_back({b.buffer->handle(), chunks[c].first * b.elementBytes,
-                         VkDeviceSize(chunks[c].count) * b.elementBytes});
-      else
-        infos.push_back({b.buffer->handle(), 0, VK_WHOLE_SIZE});
+        range = {b.buffer->handle(), chunks[c].first * b.elementBytes, VkDeviceSize(chunks[c].count) * b.elementBytes};
       auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
       write.dstSet = sets[c];
       write.dstBinding = b.binding;
       write.descriptorCount = 1;
-      write.descriptorType = pipeline.bindings()[b.binding] == BindingKind::Uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                                                     : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      write.pBufferInfo = &infos.back();
+      write.descriptorType = descriptorType(kind);
+      if (kind == BindingKind::UniformTexel) {
+        write.pTexelBufferView = views.create(range);
+      } else {
+        infos.push_back(range);
+        write.pBufferInfo = &infos.back();
+      }
       writes.push_back(write);
     }
   }

@@ -4,6 +4,7 @@
 // thread-safe (one dispatch runs at a time; the driver parallelises within
 // it, e.g. lavapipe over all cores). Buffers and pipelines it hands out
 // must be released before the Device is destroyed.
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstddef>
@@ -65,7 +66,9 @@ class Device {
  private:
   void checkBindings(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
                      std::uint64_t elementCount) const;
-  void reserveDescriptorSets(std::uint32_t sets, std::uint32_t uniforms, std::uint32_t storages);
+  // Descriptors of each BindingKind, indexed by the kind.
+  using DescriptorCounts = std::array<std::uint32_t, kBindingKinds>;
+  void reserveDescriptorSets(std::uint32_t sets, const DescriptorCounts& descriptors);
 
   Instance instance_;
   DeviceInfo info_;
@@ -78,7 +81,8 @@ class Device {
   VkCommandBuffer commands_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
   VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
-  std::uint32_t poolSets_ = 0, poolUniforms_ = 0, poolStorages_ = 0;
+  std::uint32_t poolSets_ = 0;
+  DescriptorCounts poolDescriptors_{};
   std::chrono::milliseconds timeout_{std::chrono::seconds(60)};
   // A dispatch timed out: the queue may still run it, so the device refuses
   // work and buffers wait for it before freeing their memory.

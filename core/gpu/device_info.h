@@ -23,6 +23,8 @@ struct DeviceInfo {
   std::uint64_t maxUniformBufferRange = 0;
   std::uint64_t minStorageBufferOffsetAlignment = 1;
   std::uint64_t minUniformBufferOffsetAlignment = 1;
+  std::uint64_t maxTexelBufferElements = 0;
+  std::uint64_t minTexelBufferOffsetAlignment = 1;
   std::uint32_t maxPushConstantsSize = 0;
   std::array<std::uint32_t, 3> maxComputeWorkGroupCount{};
   std::array<std::uint32_t, 3> maxComputeWorkGroupSize{};

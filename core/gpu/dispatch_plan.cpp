@@ -10,24 +10,23 @@
 namespace openfab::gpu {
 
 std::vector<DispatchChunk> planDispatch(std::uint64_t elementCount, std::uint32_t localSize,
-                                        std::span<const std::uint32_t> elementBytes, const DispatchLimits& limits) {
+                                        std::span<const ElementBuffer> buffers, const DispatchLimits& limits) {
   if (localSize == 0 || limits.maxWorkGroupCountX == 0) throw GpuError("dispatch needs a workgroup size and count");
   // Chunk starts must be multiples of `step` elements: whole workgroups, and
   // byte offsets aligned for every per-element buffer.
   std::uint64_t step = localSize;
   std::uint64_t cap = std::uint64_t(limits.maxWorkGroupCountX) * localSize;
   cap = std::min<std::uint64_t>(cap, std::numeric_limits<std::uint32_t>::max());
-  for (std::uint32_t bytes : elementBytes) {
-    if (bytes == 0) continue;
-    std::uint64_t align = std::max<std::uint64_t>(1, limits.storageOffsetAlignment);
-    step = std::lcm(step, align / std::gcd(align, std::uint64_t(bytes)));
-    cap = std::min(cap, limits.maxStorageBufferRange / bytes);
+  for (const ElementBuffer& b : buffers) {
+    if (b.bytes == 0) continue;
+    std::uint64_t align = std::max<std::uint64_t>(1, b.texels ? limits.texelOffsetAlignment : limits.storageOffsetAlignment);
+    step = std::lcm(step, align / std::gcd(align, std::uint64_t(b.bytes)));
+    cap = std::min(cap, (b.texels ? limits.maxTexelBufferBytes : limits.maxStorageBufferRange) / b.bytes);
   }
   std::uint64_t chunk = cap / step * step;
   if (chunk == 0)
     throw GpuError("dispatch cannot be chunked: " + std::to_string(step) +
-                   " elements (one aligned workgroup) exceed maxStorageBufferRange " +
-                   std::to_string(limits.maxStorageBufferRange));
+                   " elements (one aligned workgroup) exceed the device's buffer range limits");
   std::vector<DispatchChunk> chunks;
   for (std::uint64_t first = 0; first < elementCount; first += chunk) {
     std::uint32_t count = std::uint32_t(std::min(chunk, elementCount - first));

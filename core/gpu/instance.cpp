@@ -32,6 +32,8 @@ DeviceInfo describe(VkPhysicalDevice physical, std::uint32_t index) {
   info.maxUniformBufferRange = l.maxUniformBufferRange;
   info.minStorageBufferOffsetAlignment = std::max<VkDeviceSize>(1, l.minStorageBufferOffsetAlignment);
   info.minUniformBufferOffsetAlignment = std::max<VkDeviceSize>(1, l.minUniformBufferOffsetAlignment);
+  info.maxTexelBufferElements = l.maxTexelBufferElements;
+  info.minTexelBufferOffsetAlignment = std::max<VkDeviceSize>(1, l.minTexelBufferOffsetAlignment);
   info.maxPushConstantsSize = l.maxPushConstantsSize;
   std::copy_n(l.maxComputeWorkGroupCount, 3, info.maxComputeWorkGroupCount.begin());
   std::copy_n(l.maxComputeWorkGroupSize, 3, info.maxComputeWorkGroupSize.begin());

@@ -308,7 +308,7 @@ std::string emit(const FabletDecl& fablet, const KernelOptions& options) {
   text.append(intervalPrelude());
   text.append("bool oflk_maybe = false;\nbool oflk_unbounded = false;\n");
   text.append("struct OflkISurfaceAttributes { IkF3 position; IkF3 n; IkF2 uv; IkF3 dPdu; IkF3 dPdv; };\n");
-  text.append(storageBuffer(bindings, abi::BindingRole::Items, "readonly", "OflkPatches", "uint oflk_in[];") +
+  text.append(texelInput(bindings, abi::BindingRole::Items, "oflk_in") +
               storageBuffer(bindings, abi::BindingRole::Output, "writeonly", "OflkBounds", "float oflk_out[];"));
   GlslWriter constants(text);
   constants.items(fablet, {});
@@ -328,12 +328,14 @@ std::string emit(const FabletDecl& fablet, const KernelOptions& options) {
 
   // Patch records hold every input word twice: the lows, then the highs.
   std::string s = "void main() {\n  if (!ofl_dispatch_active()) return;\n  uint local = ofl_dispatch_local();\n";
-  s += "  uint lo = local * " + wordIndex(2 * in.stride) + ";\n  uint hi = lo + " + wordIndex(in.stride) + ";\n";
+  const std::uint32_t texels = in.stride / abi::kTexelWords;
+  s += "  uint first = local * " + wordIndex(2 * texels) + ";\n";
+  s += fetchRecord("oflk_in", "first", in.stride, "lo") + fetchRecord("oflk_in", "first + " + wordIndex(texels), in.stride, "hi");
   s += "  OflkISurfaceAttributes attr;\n";
   auto decode = [&](const abi::RecordField& f) {
     std::string t = intervalType(f.type, phase.range);
-    if (t == "IkB") return "IkB(" + decodeField(f, "oflk_in", "hi") + ", !" + decodeField(f, "oflk_in", "lo") + ")";
-    return t + "(" + decodeField(f, "oflk_in", "lo") + ", " + decodeField(f, "oflk_in", "hi") + ")";
+    if (t == "IkB") return "IkB(" + decodeField(f, "hi") + ", !" + decodeField(f, "lo") + ")";
+    return t + "(" + decodeField(f, "lo") + ", " + decodeField(f, "hi") + ")";
   };
   for (std::size_t i = 0; i < abi::kSurfaceHeaderFields; ++i) s += "  attr." + in.fields[i].name + " = " + decode(in.fields[i]) + ";\n";
   std::string args = phaseArguments(

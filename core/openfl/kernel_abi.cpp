@@ -14,6 +14,11 @@ void add(RecordLayout& layout, const std::string& name, const Type& type) {
 
 bool isUserValue(const Param& p) { return p.type.isNumeric(); }
 
+RecordLayout wholeTexels(RecordLayout layout) {
+  layout.stride = (layout.stride + kTexelWords - 1) / kTexelWords * kTexelWords;
+  return layout;
+}
+
 }  // namespace
 
 RecordLayout surfaceInputLayout(const PhaseDecl& surface) {
@@ -26,7 +31,7 @@ RecordLayout surfaceInputLayout(const PhaseDecl& surface) {
   add(layout, "dPdv", f3);
   for (const Param& p : surface.varyings)
     if (isUserValue(p) && p.direction == ParamDirection::In) add(layout, p.name, p.type);
-  return layout;
+  return wholeTexels(layout);
 }
 
 RecordLayout surfaceOutputLayout(const PhaseDecl& surface) {
@@ -45,7 +50,7 @@ RecordLayout nearestLayout(const PhaseDecl& volume, bool usesDistance) {
   }
   for (const Param& p : volume.varyings)
     if (isUserValue(p) && p.nearest) add(layout, p.name, p.type);
-  return layout;
+  return wholeTexels(layout);
 }
 
 std::uint32_t mixtureCapacity(const FabletDecl& fablet) {
@@ -58,21 +63,22 @@ std::vector<Binding> moduleBindings(const FabletDecl& fablet, Phase phase, bool 
   std::vector<Binding> b;
   if (phase == Phase::Surface) {
     std::uint32_t in = surfaceInputLayout(fablet.surface).stride;
-    b.push_back({BindingRole::Items, false, interval ? 2 * in : in});
-    b.push_back({BindingRole::Output, false, interval ? kIntervalOutputWords : surfaceOutputLayout(fablet.surface).stride});
+    b.push_back({BindingRole::Items, BufferKind::Texel, interval ? 2 * in : in});
+    b.push_back({BindingRole::Output, BufferKind::Storage,
+                 interval ? kIntervalOutputWords : surfaceOutputLayout(fablet.surface).stride});
   } else {
-    b.push_back({BindingRole::Items, false, 4});  // ivec4 voxel index
-    b.push_back({BindingRole::Output, false, 2 * mixtureCapacity(fablet)});
+    b.push_back({BindingRole::Items, BufferKind::Texel, kTexelWords});  // ivec4 voxel index
+    b.push_back({BindingRole::Output, BufferKind::Storage, 2 * mixtureCapacity(fablet)});
   }
-  b.push_back({BindingRole::Status, false, 0});
+  b.push_back({BindingRole::Status, BufferKind::Storage, 0});
   if (phase == Phase::Volume) {
     std::uint32_t stride = nearestLayout(fablet.volume, fablet.volume.uses.distance).stride;
-    if (stride > 0) b.push_back({BindingRole::Nearest, false, stride});
+    if (stride > 0) b.push_back({BindingRole::Nearest, BufferKind::Texel, stride});
   }
-  if (!std140Layout(fablet.uniforms).members.empty()) b.push_back({BindingRole::Uniforms, true, 0});
+  if (!std140Layout(fablet.uniforms).members.empty()) b.push_back({BindingRole::Uniforms, BufferKind::Uniform, 0});
   for (const VarDecl& u : fablet.uniforms) {
     if (isTexture(u.type)) {
-      b.push_back({BindingRole::Texels, false, 0});
+      b.push_back({BindingRole::Texels, BufferKind::Storage, 0});
       break;
     }
   }
@@ -83,6 +89,15 @@ int bindingOf(const std::vector<Binding>& bindings, BindingRole role) {
   for (std::size_t i = 0; i < bindings.size(); ++i)
     if (bindings[i].role == role) return static_cast<int>(i);
   return -1;
+}
+
+std::string kindName(BufferKind kind) {
+  switch (kind) {
+    case BufferKind::Uniform: return "uniform";
+    case BufferKind::Storage: return "storage";
+    case BufferKind::Texel: return "texel";
+  }
+  return "unknown";
 }
 
 std::string roleName(BindingRole role) {

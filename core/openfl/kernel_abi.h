@@ -43,11 +43,19 @@ std::uint32_t mixtureCapacity(const FabletDecl& fablet);
 
 enum class BindingRole : std::uint8_t { Items, Output, Status, Nearest, Uniforms, Texels };
 
+// How a kernel sees a binding's buffer: a uniform block, a storage buffer,
+// or read-only uvec4 texels (a usamplerBuffer), which per-element inputs
+// use because lavapipe reads texels for all lanes at once (core/gpu).
+enum class BufferKind : std::uint8_t { Uniform, Storage, Texel };
+
 struct Binding {
   BindingRole role;
-  bool uniformBuffer;         // else a storage buffer
+  BufferKind kind;
   std::uint32_t elementWords; // per-element buffers: words per element; 0 = whole buffer
 };
+
+// "uniform", "storage", "texel": the kind as reflection names it.
+std::string kindName(BufferKind kind);
 
 // One field of a per-element record: 32-bit words from `offset`.
 struct RecordField {
@@ -61,11 +69,16 @@ struct RecordLayout {
   std::uint32_t stride = 0;  // words per element
 };
 
+// Words per texel of a Texel binding; input records are whole texels.
+inline constexpr std::uint32_t kTexelWords = 4;
+
+// Input records (read as texels; stride padded to whole texels):
 RecordLayout surfaceInputLayout(const PhaseDecl& surface);
-RecordLayout surfaceOutputLayout(const PhaseDecl& surface);
 // The nearest point and signed distance come first when the fablet calls
 // distance(), then the @nearest varyings.
 RecordLayout nearestLayout(const PhaseDecl& volume, bool usesDistance);
+// Output records (storage buffers, packed):
+RecordLayout surfaceOutputLayout(const PhaseDecl& surface);
 
 // Binding i of descriptor set 0 is element i: dense, as core/gpu expects.
 // The interval surface kernel reads [lo, hi] patch records (twice the

@@ -39,7 +39,7 @@ std::string emitSurfaceKernel(const FabletDecl& fablet, const KernelOptions& opt
   abi::RecordLayout out = abi::surfaceOutputLayout(phase);
   GlslText text;
   commonHeader(text, fablet, options, KernelFlavor::Surface, bindings);
-  text.append(storageBuffer(bindings, abi::BindingRole::Items, "readonly", "OflkVertices", "uint oflk_in[];") +
+  text.append(texelInput(bindings, abi::BindingRole::Items, "oflk_in") +
               storageBuffer(bindings, abi::BindingRole::Output, "writeonly", "OflkSurfaceOutput", "uint oflk_out[];"));
   userCode(text, fablet, phase, "vec3 oflk_surface(" + parameterList(phase) + ")");
   std::string s = "void main() {\n";
@@ -47,13 +47,13 @@ std::string emitSurfaceKernel(const FabletDecl& fablet, const KernelOptions& opt
   s += "  // Lanes past the end still run (on the last vertex) so that quad\n";
   s += "  // neighbours exist for texture footprints; they write nothing.\n";
   s += "  uint local = inRange ? ofl_dispatch_local() : max(ofl_dispatch.count, 1u) - 1u;\n";
-  s += "  uint rec = local * " + wordIndex(in.stride) + ";\n";
+  s += fetchRecord("oflk_in", "local * " + wordIndex(in.stride / abi::kTexelWords), in.stride, "rec");
   s += "  OflkSurfaceAttributes attr;\n";
   for (std::size_t i = 0; i < abi::kSurfaceHeaderFields; ++i)
-    s += "  attr." + in.fields[i].name + " = " + decodeField(in.fields[i], "oflk_in", "rec") + ";\n";
+    s += "  attr." + in.fields[i].name + " = " + decodeField(in.fields[i], "rec") + ";\n";
   std::string args = phaseArguments(
       phase, "attr", [](const Param& p) { return glslType(p.type) + " v_" + p.name + " = " + glslType(p.type) + "(0)"; },
-      [&](const Param& p) { return decodeField(*fieldNamed(in, p.name, abi::kSurfaceHeaderFields), "oflk_in", "rec"); }, s);
+      [&](const Param& p) { return decodeField(*fieldNamed(in, p.name, abi::kSurfaceHeaderFields), "rec"); }, s);
   s += "  vec3 displacement = oflk_surface(" + args + ");\n";
   s += "  if (!inRange) return;\n";
   s += "  uint w = local * " + wordIndex(out.stride) + ";\n";
@@ -71,11 +71,11 @@ std::string emitVolumeKernel(const FabletDecl& fablet, const KernelOptions& opti
   abi::RecordLayout nearest = abi::nearestLayout(phase, distance);
   GlslText text;
   commonHeader(text, fablet, options, KernelFlavor::Volume, bindings);
-  std::string s = storageBuffer(bindings, abi::BindingRole::Items, "readonly", "OflkVoxels", "ivec4 oflk_voxelIndex[];");
+  std::string s = texelInput(bindings, abi::BindingRole::Items, "oflk_voxelIndex");
   std::string capacity = std::to_string(abi::mixtureCapacity(fablet));
   s += "struct OflkMixtureRecord { uint slot[" + capacity + "]; float amount[" + capacity + "]; };\n";
   s += storageBuffer(bindings, abi::BindingRole::Output, "writeonly", "OflkMixtures", "OflkMixtureRecord oflk_mixtures[];");
-  if (nearest.stride > 0) s += storageBuffer(bindings, abi::BindingRole::Nearest, "readonly", "OflkNearest", "uint oflk_nearest[];");
+  if (nearest.stride > 0) s += texelInput(bindings, abi::BindingRole::Nearest, "oflk_nearest");
   if (distance) {
     s += "vec3 oflk_nearestPoint;\nfloat oflk_signedDistance;\n";
     s += "// Exact at the voxel centre; elsewhere measured to the centre's nearest\n";
@@ -89,18 +89,19 @@ std::string emitVolumeKernel(const FabletDecl& fablet, const KernelOptions& opti
   s += "  if (!ofl_dispatch_active()) return;\n";
   s += "  uint local = ofl_dispatch_local();\n";
   s += "  OflkVolumeAttributes attr;\n";
-  s += "  attr.voxelIndex = oflk_voxelIndex[local].xyz;\n";
+  s += "  attr.voxelIndex = ivec3(texelFetch(oflk_voxelIndex, int(local)).xyz);\n";
   s += "  attr.voxelSize = ofl_dispatch.voxelSize.xyz;\n";
   s += "  attr.voxelCenter = ofl_dispatch.origin.xyz + (vec3(attr.voxelIndex) + 0.5) * attr.voxelSize;\n";
-  if (nearest.stride > 0) s += "  uint rec = local * " + wordIndex(nearest.stride) + ";\n";
+  if (nearest.stride > 0)
+    s += fetchRecord("oflk_nearest", "local * " + wordIndex(nearest.stride / abi::kTexelWords), nearest.stride, "rec");
   if (distance) {
-    s += "  oflk_nearestPoint = " + decodeField(nearest.fields[0], "oflk_nearest", "rec") + ";\n";
-    s += "  oflk_signedDistance = " + decodeField(nearest.fields[1], "oflk_nearest", "rec") + ";\n";
+    s += "  oflk_nearestPoint = " + decodeField(nearest.fields[0], "rec") + ";\n";
+    s += "  oflk_signedDistance = " + decodeField(nearest.fields[1], "rec") + ";\n";
   }
   // Volume varyings are never `out` (sema), so no locals are declared.
   std::string args = phaseArguments(
       phase, "attr", [](const Param&) { return std::string(); },
-      [&](const Param& p) { return decodeField(*fieldNamed(nearest, p.name, distance ? 2 : 0), "oflk_nearest", "rec"); }, s);
+      [&](const Param& p) { return decodeField(*fieldNamed(nearest, p.name, distance ? 2 : 0), "rec"); }, s);
   s += "  OflkComposition mixture = oflk_volume(" + args + ");\n";
   // Present materials (amount > 0) fill the record from the front.
   s += "  uint n = 0u;\n  bool tooMany = false;\n";

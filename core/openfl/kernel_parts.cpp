@@ -29,10 +29,23 @@ std::string encodeScalar(ScalarKind k, const std::string& value) {
   return value;
 }
 
-std::string decodeField(const abi::RecordField& f, const std::string& buffer, const std::string& base) {
+std::string fetchRecord(const std::string& input, const std::string& firstTexel, std::uint32_t words,
+                        const std::string& local) {
+  std::string s;
+  for (std::uint32_t t = 0; t * abi::kTexelWords < words; ++t)
+    s += "  uvec4 " + local + std::to_string(t) + " = texelFetch(" + input + ", int(" + firstTexel + " + " + wordIndex(t) +
+         "));\n";
+  return s;
+}
+
+std::string decodeField(const abi::RecordField& f, const std::string& local) {
+  static const char* const kComponent[] = {".x", ".y", ".z", ".w"};
   std::string s = glslType(f.type) + "(";
-  for (int c = 0; c < f.type.components(); ++c)
-    s += (c ? ", " : "") + decodeWord(f.type.scalarKind(), buffer + "[" + base + " + " + wordIndex(f.offset + c) + "]");
+  for (int c = 0; c < f.type.components(); ++c) {
+    const std::uint32_t word = f.offset + std::uint32_t(c);
+    s += (c ? ", " : "") +
+         decodeWord(f.type.scalarKind(), local + std::to_string(word / abi::kTexelWords) + kComponent[word % abi::kTexelWords]);
+  }
   return s + ")";
 }
 
@@ -107,6 +120,11 @@ std::string storageBuffer(const std::vector<abi::Binding>& bindings, abi::Bindin
                           const std::string& blockName, const std::string& member) {
   return "layout(std430, set = 0, binding = " + std::to_string(abi::bindingOf(bindings, role)) + ") " + access +
          " buffer " + blockName + " { " + member + " };\n";
+}
+
+std::string texelInput(const std::vector<abi::Binding>& bindings, abi::BindingRole role, const std::string& name) {
+  return "layout(set = 0, binding = " + std::to_string(abi::bindingOf(bindings, role)) + ") uniform usamplerBuffer " +
+         name + ";\n";
 }
 
 }  // namespace openfab::openfl

@@ -20,8 +20,13 @@ enum class KernelFlavor : std::uint8_t { Surface, Volume, IntervalSurface };
 std::string wordIndex(std::uint32_t v);
 std::string decodeWord(ScalarKind k, const std::string& word);
 std::string encodeScalar(ScalarKind k, const std::string& value);
-// `field` of the record at word `base` of `buffer`, as a GLSL value.
-std::string decodeField(const abi::RecordField& field, const std::string& buffer, const std::string& base);
+// Statements fetching the `words`-word input record that starts at texel
+// `firstTexel` of the usamplerBuffer `input` into uvec4 locals <local>0,
+// <local>1, ... (the driver drops the fetches of unused words).
+std::string fetchRecord(const std::string& input, const std::string& firstTexel, std::uint32_t words,
+                        const std::string& local);
+// `field` of a record fetched by fetchRecord into `local`, as a GLSL value.
+std::string decodeField(const abi::RecordField& field, const std::string& local);
 // Statements storing `value` into the record at `base`.
 std::string encodeField(const abi::RecordField& field, const std::string& value, const std::string& buffer,
                         const std::string& base);
@@ -38,5 +43,7 @@ std::string phaseArguments(const PhaseDecl& phase, const std::string& attributes
                            const std::function<std::string(const Param&)>& input, std::string& declarations);
 std::string storageBuffer(const std::vector<abi::Binding>& bindings, abi::BindingRole role, const std::string& access,
                           const std::string& blockName, const std::string& member);
+// The declaration of `role`'s per-element input as the usamplerBuffer `name`.
+std::string texelInput(const std::vector<abi::Binding>& bindings, abi::BindingRole role, const std::string& name);
 
 }  // namespace openfab::openfl

@@ -45,7 +45,7 @@ json bindings(const FabletDecl& fablet, Phase phase, bool interval = false) {
   json list = json::array();
   std::vector<abi::Binding> b = abi::moduleBindings(fablet, phase, interval);
   for (std::size_t i = 0; i < b.size(); ++i) {
-    json entry = {{"binding", i}, {"role", abi::roleName(b[i].role)}, {"kind", b[i].uniformBuffer ? "uniform" : "storage"}};
+    json entry = {{"binding", i}, {"role", abi::roleName(b[i].role)}, {"kind", abi::kindName(b[i].kind)}};
     if (b[i].elementWords > 0) entry["element_words"] = b[i].elementWords;
     list.push_back(entry);
   }

@@ -20,7 +20,7 @@ void expectTiles(const std::vector<DispatchChunk>& chunks, std::uint64_t n, std:
 }
 
 TEST(DispatchPlan, FitsInOneChunkWhenSmall) {
-  const std::uint32_t bytes[] = {16};
+  const ElementBuffer bytes[] = {{16}};
   auto chunks = planDispatch(1000, 64, bytes, {1u << 27, 16, 65535});
   ASSERT_EQ(chunks.size(), 1u);
   EXPECT_EQ(chunks[0].groups, 16u);
@@ -38,7 +38,7 @@ TEST(DispatchPlan, SplitsAtTheWorkgroupCountLimit) {
 TEST(DispatchPlan, SplitsAtTheStorageRangeWithAlignedOffsets) {
   // 12-byte elements, 64-byte alignment: starts must be multiples of 16
   // elements, and of the 8-wide workgroup.
-  const std::uint32_t bytes[] = {12, 4};
+  const ElementBuffer bytes[] = {{12}, {4}};
   const DispatchLimits limits{1000, 64, 65535};
   auto chunks = planDispatch(500, 8, bytes, limits);
   expectTiles(chunks, 500, 8);
@@ -50,10 +50,26 @@ TEST(DispatchPlan, SplitsAtTheStorageRangeWithAlignedOffsets) {
   EXPECT_EQ(chunks[0].count, 80u);  // 83 fit in 1000 bytes; 80 is the largest multiple of 16
 }
 
+TEST(DispatchPlan, TexelBuffersFollowTheTexelLimits) {
+  // A 32-byte record bound as texels (at most 512 bytes per view, offsets
+  // aligned to 256) beside a 4-byte storage record (1000 bytes, 16).
+  const ElementBuffer buffers[] = {{32, true}, {4}};
+  DispatchLimits limits{1000, 16, 65535};
+  limits.maxTexelBufferBytes = 512;
+  limits.texelOffsetAlignment = 256;
+  auto chunks = planDispatch(100, 4, buffers, limits);
+  expectTiles(chunks, 100, 4);
+  for (const DispatchChunk& c : chunks) {
+    EXPECT_EQ(c.first * 32 % 256, 0u);
+    EXPECT_LE(std::uint64_t(c.count) * 32, 512u);
+  }
+  EXPECT_EQ(chunks[0].count, 16u);  // the texel view's range, not the storage range (250)
+}
+
 TEST(DispatchPlan, EmptyDispatchHasNoChunks) { EXPECT_TRUE(planDispatch(0, 64, {}, {1u << 27, 16, 65535}).empty()); }
 
 TEST(DispatchPlan, RejectsElementsThatCannotFit) {
-  const std::uint32_t bytes[] = {4096};
+  const ElementBuffer bytes[] = {{4096}};
   EXPECT_THROW(planDispatch(10, 64, bytes, {1u << 16, 16, 65535}), GpuError);
 }
 

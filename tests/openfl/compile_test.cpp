@@ -53,7 +53,15 @@ TEST(Compile, MagicPostcardAsPrintedGivesValidSurfaceAndVolumeKernels) {
   EXPECT_EQ((*uv)["source"], "surface_output");
   EXPECT_EQ((*uv)["from"], "uvOut");
   EXPECT_EQ((*uv)["offset_words"], 4);  // after nearest point and signed distance
-  EXPECT_EQ(r["volume"]["nearest_stride_words"], 7);
+  // 7 words (point, distance, uv), padded to two whole uvec4 texels.
+  EXPECT_EQ(r["volume"]["nearest_stride_words"], 8);
+  // Per-element inputs are read as texels, outputs written to storage.
+  for (const char* phase : {"surface", "volume"})
+    for (const auto& b : r[phase]["bindings"])
+      EXPECT_EQ(b["kind"], b["role"] == "items" || b["role"] == "nearest" ? "texel"
+                           : b["role"] == "uniforms"                      ? "uniform"
+                                                                          : "storage")
+          << phase << " " << b["role"];
   EXPECT_TRUE(r["surface"]["requires_subgroup_quad"]);
 }
 

@@ -28,7 +28,7 @@ std::shared_ptr<const gpu::ComputePipeline> pipelineFor(const CompiledModule& mo
   gpu::PipelineDescription description;
   description.spirv = module.spirv;
   for (const auto& b : stage["bindings"])
-    description.bindings.push_back(b["kind"] == "uniform" ? gpu::BindingKind::Uniform : gpu::BindingKind::Storage);
+    description.bindings.push_back(gpu::bindingKindNamed(b["kind"].get<std::string>()));
   description.pushConstantBytes = stage["push_constant_bytes"].get<std::uint32_t>();
   return device().pipeline(description);
 }
