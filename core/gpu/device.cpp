@@ -120,8 +120,9 @@ Device::~Device() {
 }
 
 Buffer Device::createBuffer(std::size_t bytes) {
-  // Vulkan forbids empty buffers; a minimal one keeps callers simple.
-  const VkDeviceSize size = std::max<VkDeviceSize>(bytes, 16);
+  // Vulkan forbids empty buffers; a minimal one keeps callers simple. Whole
+  // texels, so that a texel view of the whole buffer sees its last words.
+  const VkDeviceSize size = std::max<VkDeviceSize>((bytes + kTexelBytes - 1) / kTexelBytes * kTexelBytes, kTexelBytes);
   auto info = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
   info.size = size;
   info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
@@ -152,7 +153,7 @@ Buffer Device::createBuffer(std::size_t bytes) {
     vkDestroyBuffer(device_, buffer, nullptr);
     throw;
   }
-  std::memset(mapped, 0, bytes);
+  std::memset(mapped, 0, size);
   return Buffer(device_, buffer, memory, mapped, bytes, lost_);
 }
 

@@ -78,7 +78,7 @@ std::vector<Binding> moduleBindings(const FabletDecl& fablet, Phase phase, bool 
   if (!std140Layout(fablet.uniforms).members.empty()) b.push_back({BindingRole::Uniforms, BufferKind::Uniform, 0});
   for (const VarDecl& u : fablet.uniforms) {
     if (isTexture(u.type)) {
-      b.push_back({BindingRole::Texels, BufferKind::Storage, 0});
+      b.push_back({BindingRole::Texels, BufferKind::Texel, 0});
       break;
     }
   }

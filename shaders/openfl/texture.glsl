@@ -1,9 +1,12 @@
 // OpenFL standard library: filtered texture sampling.
 // Textures are mip pyramids of RGBA8 texels packed one per uint in a single
-// storage buffer (layout in shaders/README.md). A storage buffer rather
-// than sampled images because lavapipe, our CI device, handles it well, the
-// engine can stream textures without image layouts, and the same filtering
-// code then runs bit-for-bit like core/gpu/reference/texture.h.
+// buffer (layout in shaders/README.md), bound as a uniform texel buffer of
+// uvec4 (four packed texels each). A buffer rather than sampled images
+// because the engine can stream textures without image layouts, and the
+// same filtering code then runs bit-for-bit like
+// core/gpu/reference/texture.h; a texel buffer rather than a storage buffer
+// because lavapipe, our CI device, fetches texels for all lanes in vector
+// code but reads storage buffers one lane at a time.
 // The includer defines OFL_TEXTURE_BINDING (and optionally OFL_TEXTURE_SET).
 #ifndef OFL_TEXTURE_GLSL
 #define OFL_TEXTURE_GLSL
@@ -12,9 +15,10 @@
 #define OFL_TEXTURE_SET 0
 #endif
 
-layout(std430, set = OFL_TEXTURE_SET, binding = OFL_TEXTURE_BINDING) readonly buffer OflTexelBuffer {
-  uint ofl_texels[];
-};
+layout(set = OFL_TEXTURE_SET, binding = OFL_TEXTURE_BINDING) uniform usamplerBuffer ofl_texels;
+
+// Packed texel i of the buffer.
+uint oflp_texel_word(uint i) { return texelFetch(ofl_texels, int(i >> 2))[i & 3u]; }
 
 const uint OFL_WRAP_REPEAT = 0u;
 const uint OFL_WRAP_CLAMP = 1u;
@@ -54,7 +58,7 @@ vec4 ofl_texel(OflTexture2D t, ivec2 texel, uint level) {
   int h = int(oflp_level_size(t.height, l));
   int x = oflp_wrap(texel.x, w, t.wrap);
   int y = oflp_wrap(texel.y, h, t.wrap);
-  return unpackUnorm4x8(ofl_texels[offset + uint(y * w + x)]);
+  return unpackUnorm4x8(oflp_texel_word(offset + uint(y * w + x)));
 }
 
 vec4 ofl_texture_bilinear(OflTexture2D t, vec2 uv, uint level) {
@@ -100,7 +104,7 @@ vec4 ofl_texel(OflTexture3D t, ivec3 texel, uint level) {
   int x = oflp_wrap(texel.x, w, t.wrap);
   int y = oflp_wrap(texel.y, h, t.wrap);
   int z = oflp_wrap(texel.z, d, t.wrap);
-  return unpackUnorm4x8(ofl_texels[offset + uint((z * h + y) * w + x)]);
+  return unpackUnorm4x8(oflp_texel_word(offset + uint((z * h + y) * w + x)));
 }
 
 vec4 ofl_texture_trilinear(OflTexture3D t, vec3 uvw, uint level) {

@@ -37,7 +37,7 @@ void main() {
   PipelineDescription description;
   description.spirv = compileGlslCompute(source, standardShaderDir());
   description.bindings = {BindingKind::Storage, BindingKind::Storage};
-  if (textured) description.bindings.push_back(BindingKind::Storage);
+  if (textured) description.bindings.push_back(BindingKind::UniformTexel);
   auto pipeline = device.pipeline(description);
 
   Buffer in = device.createBuffer(inputs.size() * sizeof(glm::vec4));

@@ -55,12 +55,13 @@ TEST(Compile, MagicPostcardAsPrintedGivesValidSurfaceAndVolumeKernels) {
   EXPECT_EQ((*uv)["offset_words"], 4);  // after nearest point and signed distance
   // 7 words (point, distance, uv), padded to two whole uvec4 texels.
   EXPECT_EQ(r["volume"]["nearest_stride_words"], 8);
-  // Per-element inputs are read as texels, outputs written to storage.
+  // Inputs (per element and the texture texels) are read as texels,
+  // outputs written to storage.
   for (const char* phase : {"surface", "volume"})
     for (const auto& b : r[phase]["bindings"])
-      EXPECT_EQ(b["kind"], b["role"] == "items" || b["role"] == "nearest" ? "texel"
-                           : b["role"] == "uniforms"                      ? "uniform"
-                                                                          : "storage")
+      EXPECT_EQ(b["kind"], b["role"] == "items" || b["role"] == "nearest" || b["role"] == "texels" ? "texel"
+                           : b["role"] == "uniforms"                                               ? "uniform"
+                                                                                                   : "storage")
           << phase << " " << b["role"];
   EXPECT_TRUE(r["surface"]["requires_subgroup_quad"]);
 }
