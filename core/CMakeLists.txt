@@ -1,6 +1,7 @@
 # The engine, one static library per pipeline concept, in pipeline order.
 # No Qt here: the Studio links these libraries like the command line does.
 add_subdirectory(common)    # errors, atomic files, hashing, memory accounting
+add_subdirectory(image)     # image files through the OpenImageIO plugin, loaded on first use
 add_subdirectory(world)     # fab world: printer, materials, shapes, objects
 add_subdirectory(geometry)  # meshes, mesh files, transforms, mesh checks
 add_subdirectory(tessellate) # micropolygons: patches, crack-free tessellation, the surface phase
@@ -20,6 +21,6 @@ add_subdirectory(export)    # printer profiles, exporters: masks, SL1, meshes, 3
 # openfab_core: the whole engine as one link target for apps and tests.
 add_library(openfab_core INTERFACE)
 target_link_libraries(openfab_core INTERFACE
-  openfab_common openfab_world openfab_geometry openfab_tessellate openfab_voxel openfab_openfl
+  openfab_common openfab_image openfab_world openfab_geometry openfab_tessellate openfab_voxel openfab_openfl
   openfab_support openfab_dither openfab_material openfab_fea openfab_tiles openfab_engine openfab_fablet openfab_output openfab_export
   openfab_gpu_reference openfab_gpu)

@@ -37,7 +37,7 @@ target_compile_definitions(openfab_export PRIVATE
   OPENFAB_INSTALLED_PRINTERS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/openfab/printers")
 target_link_libraries(openfab_export
   PUBLIC openfab_common openfab_world openfab_engine openfab_output nlohmann_json::nlohmann_json
-  PRIVATE ZLIB::ZLIB TBB::tbb OpenMeshCore OpenImageIO::OpenImageIO PkgConfig::LIB3MF PkgConfig::LIBZIP
+  PRIVATE ZLIB::ZLIB TBB::tbb OpenMeshCore openfab_image PkgConfig::LIB3MF PkgConfig::LIBZIP
           VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral)
 vtk_module_autoinit(TARGETS openfab_export MODULES VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral)
 

@@ -1,9 +1,9 @@
 #include "core/export/support_map_sink.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include "core/common/error.h"
 #include "core/export/staged_file.h"
+#include "core/image/image_file.h"
 
 namespace openfab::exporter {
 
@@ -53,12 +53,11 @@ void SupportMapSink::finish(const output::RenderStats&) {
 
   const auto path = target_.dir / (info_.jobName + "_support_height.png");
   StagedFile staged(path);
-  auto out = OIIO::ImageOutput::create("png");
-  OIIO::ImageSpec spec(info_.width, info_.height, 1, OIIO::TypeDesc::UINT16);
-  if (!out || !out->open(staged.tempPath().string(), spec) ||
-      !out->write_image(OIIO::TypeDesc::UINT16, heights.data()) || !out->close())
-    throw InputError(path.string(), "cannot write support height map" +
-                                        (out ? ": " + out->geterror() : std::string()));
+  try {
+    image::writeGray16Png(staged.tempPath(), info_.width, info_.height, heights);
+  } catch (const image::ImageError& e) {
+    throw InputError(path.string(), std::string("cannot write support height map: ") + e.what());
+  }
   staged.commit();
   file_ = describeFile(target_.dir, path);
   removeWorkFiles();

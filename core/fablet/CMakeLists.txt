@@ -17,4 +17,4 @@ add_library(openfab_fablet STATIC
 openfab_target_defaults(openfab_fablet)
 target_link_libraries(openfab_fablet
   PUBLIC openfab_engine openfab_tessellate openfab_openfl openfab_gpu openfab_world openfab_geometry glm::glm nlohmann_json::nlohmann_json
-  PRIVATE openfab_material embree OpenImageIO::OpenImageIO TBB::tbb)
+  PRIVATE openfab_material embree openfab_image TBB::tbb)

@@ -1,11 +1,11 @@
 #include "core/fablet/texture_binding.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <cstring>
 
 #include "core/common/error.h"
 #include "core/gpu/texture_pyramid.h"
+#include "core/image/image_file.h"
 
 namespace openfab::fablet {
 namespace {
@@ -21,14 +21,14 @@ struct Image {
 
 // The image as packed RGBA8 (R in the low byte), bottom row first.
 Image readRgba(const world::Texture& t, const std::string& where) {
-  auto in = OIIO::ImageInput::open(t.path.string());
-  if (!in) throw InputError(where, "cannot read texture " + t.path.string() + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  const int w = spec.width, h = spec.height, c = spec.nchannels;
-  if (w <= 0 || h <= 0 || c <= 0) throw InputError(where, "texture " + t.path.string() + " is empty");
-  std::vector<std::uint8_t> pixels(std::size_t(w) * h * c);
-  if (!in->read_image(0, 0, 0, c, OIIO::TypeDesc::UINT8, pixels.data()))
-    throw InputError(where, "cannot read texture " + t.path.string() + ": " + in->geterror());
+  image::Image8 read;
+  try {
+    read = image::read8(t.path);
+  } catch (const image::ImageError& e) {
+    throw InputError(where, "cannot read texture " + t.path.string() + ": " + e.what());
+  }
+  const int w = read.header.width, h = read.header.height, c = read.header.channels;
+  const std::vector<std::uint8_t>& pixels = read.pixels;
   Image image{static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h), std::vector<std::uint32_t>(std::size_t(w) * h)};
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {

@@ -12,4 +12,4 @@ add_library(openfab_tiles STATIC
 openfab_target_defaults(openfab_tiles)
 target_link_libraries(openfab_tiles
   PUBLIC openfab_common openfab_fea nlohmann_json::nlohmann_json
-  PRIVATE openfab_world openfab_output OpenImageIO::OpenImageIO TBB::tbb)
+  PRIVATE openfab_world openfab_output openfab_image TBB::tbb)

@@ -1,5 +1,5 @@
 #pragma once
-// A small line chart written as PNG (OpenImageIO draws lines and text):
+// A small line chart written as PNG (core/image draws lines and text):
 // the plots of the tile report and of the evaluation.
 #include <filesystem>
 #include <string>

@@ -9,4 +9,4 @@ add_library(openfab_world STATIC
 openfab_target_defaults(openfab_world)
 target_link_libraries(openfab_world
   PUBLIC openfab_common openfab_geometry nlohmann_json::nlohmann_json glm::glm
-  PRIVATE OpenImageIO::OpenImageIO)
+  PRIVATE openfab_image)

@@ -1,6 +1,5 @@
 #include "core/world/world_file.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/geometry/mesh_reader.h"
+#include "core/image/image_file.h"
 #include "core/world/json_fields.h"
 #include "core/world/shape_attributes.h"
 #include "core/world/transform.h"
@@ -108,12 +108,14 @@ Texture loadTexture(const JsonFields& f, const std::filesystem::path& base) {
   t.name = f.string("name");
   t.path = resolve(base, f.string("file"));
   if (!std::filesystem::is_regular_file(t.path)) f.fail("file", "texture not found: " + t.path.string());
-  auto in = OIIO::ImageInput::open(t.path.string());
-  if (!in) f.fail("file", "cannot read texture " + t.path.string() + ": " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  t.width = spec.width;
-  t.height = spec.height;
-  t.channels = spec.nchannels;
+  try {
+    const image::ImageHeader header = image::readHeader(t.path);
+    t.width = header.width;
+    t.height = header.height;
+    t.channels = header.channels;
+  } catch (const image::ImageError& e) {
+    f.fail("file", "cannot read texture " + t.path.string() + ": " + e.what());
+  }
   return t;
 }
 

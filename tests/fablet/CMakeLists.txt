@@ -4,4 +4,4 @@
 openfab_add_gtest(test_fablet
   SOURCES nearest_surface_test.cpp fablet_stage_test.cpp fablet_render_test.cpp displacement_test.cpp
     displaced_nearest_test.cpp gallery_test.cpp distance_band_render_test.cpp
-  LIBS openfab_core openfab_fablet embree OpenImageIO::OpenImageIO TBB::tbb)
+  LIBS openfab_core openfab_fablet embree TBB::tbb)
