@@ -1,6 +1,6 @@
 // The Vulkan runtime on the test device (lavapipe in CI): chunked
-// dispatches across the workgroup-count and storage-range limits, push
-// constants and uniforms, the pipeline cache, and its errors.
+// dispatches across the workgroup-count and storage-range limits, texel
+// inputs, push constants and uniforms, the pipeline cache, and its errors.
 #include <cstring>
 #include <string>
 #include <thread>
@@ -81,6 +81,50 @@ TEST(Runtime, ChunksPastTheStorageBufferRange) {
   const std::uint64_t range = testDevice().info().maxStorageBufferRange;
   if (range > (1ull << 28)) GTEST_SKIP() << "maxStorageBufferRange " << range << " too large to exceed in a test";
   runIndexKernel(range / sizeof(glm::uvec4) + 4321, 256);
+}
+
+// Reads each element's input as a texel (a per-chunk view of the input
+// buffer) and writes it back transformed.
+const char* kTexelKernel = R"(#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "openfl/dispatch.glsl"
+layout(binding = 0) uniform usamplerBuffer inputs;
+layout(std430, binding = 1) writeonly buffer Out { uvec4 outputs[]; };
+void main() {
+  if (!ofl_dispatch_active()) return;
+  uvec4 t = texelFetch(inputs, int(ofl_dispatch_local()));
+  outputs[ofl_dispatch_local()] = uvec4(t.w, t.z, t.y, t.x + ofl_dispatch_element());
+}
+)";
+
+TEST(Runtime, TexelInputsAreViewedPerChunk) {
+  Device& device = testDevice();
+  PipelineDescription d;
+  d.spirv = compileGlslCompute(kTexelKernel, standardShaderDir());
+  d.bindings = {BindingKind::UniformTexel, BindingKind::Storage};
+  d.localSize = 256;
+  auto pipeline = device.pipeline(d);
+  // Past the storage range when it is small enough to exceed, so the views
+  // start at chunk offsets.
+  const std::uint64_t range = device.info().maxStorageBufferRange;
+  const std::uint64_t n = range <= (1ull << 28) ? range / sizeof(glm::uvec4) + 4321 : 100000;
+  Buffer in = device.createBuffer(n * sizeof(glm::uvec4));
+  Buffer out = device.createBuffer(n * sizeof(glm::uvec4));
+  auto inputs = in.as<glm::uvec4>();
+  for (std::uint64_t i = 0; i < n; ++i) inputs[i] = glm::uvec4(std::uint32_t(i), 7, std::uint32_t(i) * 3, 0xfeedu);
+  const BufferBinding bindings[] = {{0, &in, sizeof(glm::uvec4)}, {1, &out, sizeof(glm::uvec4)}};
+  device.dispatch(*pipeline, bindings, n);
+  auto results = out.as<const glm::uvec4>();
+  std::uint64_t bad = 0;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    const glm::uvec4 r = results[i];
+    if (r != glm::uvec4(0xfeedu, std::uint32_t(i) * 3, 7, 2 * std::uint32_t(i)) && ++bad <= 3)
+      ADD_FAILURE() << "element " << i << " holds " << r.x << " " << r.y << " " << r.z << " " << r.w;
+  }
+  EXPECT_EQ(bad, 0u);
+  // A texel binding's elements are whole texels.
+  const BufferBinding ragged[] = {{0, &in, 12}, {1, &out, sizeof(glm::uvec4)}};
+  EXPECT_THROW(device.dispatch(*pipeline, ragged, 4), std::invalid_argument);
 }
 
 TEST(Runtime, ConcurrentDispatchesFromSeveralThreads) {
