@@ -3,6 +3,7 @@
 // boxes, text), drawn only when it is written (image_file.h): plain data,
 // so it crosses into the image plugin without handles.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace openfab::image {

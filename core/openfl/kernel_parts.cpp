@@ -6,6 +6,12 @@
 
 namespace openfab::openfl {
 
+namespace {
+
+const char* const kComponent[] = {".x", ".y", ".z", ".w"};
+
+}  // namespace
+
 std::string wordIndex(std::uint32_t v) { return std::to_string(v) + "u"; }
 
 // One 32-bit word of a record as a scalar of kind `k`, and back.
@@ -39,7 +45,6 @@ std::string fetchRecord(const std::string& input, const std::string& firstTexel,
 }
 
 std::string decodeField(const abi::RecordField& f, const std::string& local) {
-  static const char* const kComponent[] = {".x", ".y", ".z", ".w"};
   std::string s = glslType(f.type) + "(";
   for (int c = 0; c < f.type.components(); ++c) {
     const std::uint32_t word = f.offset + std::uint32_t(c);
@@ -50,7 +55,6 @@ std::string decodeField(const abi::RecordField& f, const std::string& local) {
 }
 
 std::string encodeField(const abi::RecordField& f, const std::string& value, const std::string& buffer, const std::string& base) {
-  static const char* const kComponent[] = {".x", ".y", ".z", ".w"};
   std::string s;
   for (int c = 0; c < f.type.components(); ++c) {
     std::string component = f.type.isScalar() ? value : value + kComponent[c];
