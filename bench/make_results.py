@@ -90,6 +90,14 @@ if stages:
         lines.append(f"| {b['name']} | {b['real_time']:.3g} {b['time_unit']} | {b.get('items_per_second', 0) / 1e6:.1f} M |")
     lines.append("")
 
+speed = [load(f"host_speed_{when}.json") for when in ("start", "end")]
+if all(speed):
+    start, end = (s["volume_phase"]["mvoxels_per_s"] for s in speed)
+    lines += ["## Host speed during the suite", "",
+              f"The Marble volume phase, the same work before and after the suite: {start:.1f} M voxels/s at its "
+              f"start, {end:.1f} at its end. This host's speed swings by up to a third within an hour; suites "
+              "compare only where these agree, changes only in alternating runs.", ""]
+
 openfl = load("openfl.json")
 if openfl:
     v = openfl["volume_phase"]

@@ -12,6 +12,11 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="$(cd "${1:-$root/build}" && pwd)"
 shift || true
 sizes=("${@:-3 6 12}")
+# The same fixed work at the start and at the end: how fast the host ran
+# while the suite did (its speed swings by a third within an hour).
+speed_check() { "$build/bench/openfl/openfab_bench_openfl" --json "$root/bench/results/host_speed_$1.json" >/dev/null; }
+mkdir -p "$root/bench/results"
+speed_check start
 "$root/bench/render/run.sh" "$build" ${sizes[@]}
 "$root/bench/render/run_fablets.sh" "$build" ${sizes[@]}
 "$root/bench/render/run_first_slices.sh" "$build" 12
@@ -20,4 +25,5 @@ sizes=("${@:-3 6 12}")
 if [[ -x "$build/bench/studio/openfab_bench_studio" ]]; then
   OPENFAB_BUILD_DIR="$build" "$root/bench/studio/run.sh"
 fi
+speed_check end
 python3 "$root/bench/make_results.py"
