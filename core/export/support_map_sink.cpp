@@ -1,6 +1,5 @@
 #include "core/export/support_map_sink.h"
 
-
 #include "core/common/error.h"
 #include "core/export/staged_file.h"
 #include "core/image/image_file.h"

@@ -1,6 +1,5 @@
 #include "core/fablet/texture_binding.h"
 
-
 #include <cstring>
 
 #include "core/common/error.h"

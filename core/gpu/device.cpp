@@ -4,6 +4,7 @@
 #include <cstring>
 #include <deque>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/gpu/dispatch_plan.h"
@@ -185,14 +186,13 @@ void Device::checkBindings(const ComputePipeline& pipeline, std::span<const Buff
         throw std::invalid_argument(name + " holds fewer than " + std::to_string(elementCount) + " elements");
       continue;
     }
-    const std::uint64_t range = kind == BindingKind::Uniform        ? info_.maxUniformBufferRange
-                                : kind == BindingKind::UniformTexel ? info_.maxTexelBufferElements * kTexelBytes
-                                                                    : info_.maxStorageBufferRange;
+    // What a whole-buffer binding of this kind may hold, and the limit's name.
+    const auto [range, limit] =
+        kind == BindingKind::Uniform        ? std::pair{info_.maxUniformBufferRange, "maxUniformBufferRange"}
+        : kind == BindingKind::UniformTexel ? std::pair{info_.maxTexelBufferElements * kTexelBytes, "maxTexelBufferElements"}
+                                            : std::pair{info_.maxStorageBufferRange, "maxStorageBufferRange"};
     if (b.buffer->size() > range)
-      throw GpuError(name + " of " + std::to_string(b.buffer->size()) + " bytes exceeds the device's " +
-                     (kind == BindingKind::Uniform        ? "maxUniformBufferRange"
-                      : kind == BindingKind::UniformTexel ? "maxTexelBufferElements"
-                                                          : "maxStorageBufferRange"));
+      throw GpuError(name + " of " + std::to_string(b.buffer->size()) + " bytes exceeds the device's " + limit);
   }
   if (std::find(bound.begin(), bound.end(), false) != bound.end())
     throw std::invalid_argument("every binding of the pipeline must be bound");

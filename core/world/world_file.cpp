@@ -1,6 +1,5 @@
 #include "core/world/world_file.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
