@@ -20,7 +20,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(OpenFabDependencies)
 include(OpenFabWarnings)
 
-# Where the running binaries find shaders/ and samples/ when not installed.
+# Where build-tree binaries find shaders/, printers/ and samples/
+# (installed ones look beside themselves: core/common/install_layout.h).
 set(OPENFAB_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_subdirectory(core)
@@ -28,6 +29,7 @@ add_subdirectory(app)
 if(OPENFAB_BUILD_STUDIO)
   add_subdirectory(ui)
 endif()
+add_subdirectory(packaging)
 if(OPENFAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -35,3 +35,4 @@ add_subdirectory(fablet)
 add_subdirectory(ui)          # Studio GUI tests (QTest under Xvfb), when the Studio is built
 add_subdirectory(tiles)
 add_subdirectory(output)
+add_subdirectory(packaging)

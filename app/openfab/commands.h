@@ -7,5 +7,6 @@ namespace openfab::cli {
 
 void addRenderCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
+void addPathsCommand(CLI::App& app);
 
 }  // namespace openfab::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   openfab::cli::addDevicesCommand(app);
   openfab::cli::addExportCommand(app);
   openfab::cli::addTilesCommand(app);
+  openfab::cli::addPathsCommand(app);
   try {
     app.parse(argc, argv);
     return 0;

@@ -31,15 +31,8 @@ add_library(openfab_export STATIC
   voxel_png_sink.cpp
 )
 openfab_target_defaults(openfab_export)
-include(GNUInstallDirs)
-target_compile_definitions(openfab_export PRIVATE
-  OPENFAB_SOURCE_PRINTERS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../printers"
-  OPENFAB_INSTALLED_PRINTERS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/openfab/printers")
 target_link_libraries(openfab_export
   PUBLIC openfab_common openfab_world openfab_engine openfab_output nlohmann_json::nlohmann_json
   PRIVATE ZLIB::ZLIB TBB::tbb OpenMeshCore openfab_image PkgConfig::LIB3MF PkgConfig::LIBZIP
           VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral)
 vtk_module_autoinit(TARGETS openfab_export MODULES VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral)
-
-install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/../../printers/" DESTINATION "${CMAKE_INSTALL_DATADIR}/openfab/printers"
-        FILES_MATCHING PATTERN "*.json")

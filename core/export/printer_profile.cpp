@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/common/install_layout.h"
 #include "core/export/export_limits.h"
 #include "core/world/world_file.h"
 
@@ -193,8 +194,7 @@ std::vector<std::filesystem::path> profileSearchPath() {
     dirs.emplace_back(std::filesystem::path(xdg) / "openfab" / "printers");
   else if (const char* home = std::getenv("HOME"); home && *home)
     dirs.emplace_back(std::filesystem::path(home) / ".config" / "openfab" / "printers");
-  dirs.emplace_back(OPENFAB_INSTALLED_PRINTERS_DIR);
-  dirs.push_back(std::filesystem::path(OPENFAB_SOURCE_PRINTERS_DIR).lexically_normal());
+  dirs.push_back(install::dataDir() / "printers");
   return dirs;
 }
 

@@ -10,9 +10,9 @@ install(TARGETS openfab_image_oiio LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}/
 
 add_library(openfab_image STATIC image_file.cpp plugin_loader.cpp)
 openfab_target_defaults(openfab_image)
-target_link_libraries(openfab_image PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(openfab_image PRIVATE openfab_common ${CMAKE_DL_LIBS})
 target_compile_definitions(openfab_image PRIVATE
   OPENFAB_IMAGE_PLUGIN_BUILT="$<TARGET_FILE:openfab_image_oiio>"
-  OPENFAB_IMAGE_PLUGIN_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/openfab/$<TARGET_FILE_NAME:openfab_image_oiio>")
+  OPENFAB_IMAGE_PLUGIN_INSTALLED="${CMAKE_INSTALL_LIBDIR}/openfab/$<TARGET_FILE_NAME:openfab_image_oiio>")
 # Whatever links the image module gets a plugin to load.
 add_dependencies(openfab_image openfab_image_oiio)

@@ -31,8 +31,9 @@ struct PluginApi {
 // naming each place it looked and why each failed.
 const PluginApi& plugin();
 
-// Where the plugin may be, in order: $OPENFAB_IMAGE_PLUGIN, the build
-// tree's (for programs run from it), the installed one.
+// Where the plugin may be, in order: $OPENFAB_IMAGE_PLUGIN, then the one
+// installed beside an installed program, or the build tree's for a program
+// run from the build tree (core/common/install_layout.h).
 std::vector<std::filesystem::path> pluginCandidates();
 // The table of the first of `paths` that is a plugin of this ABI, which
 // stays loaded; throws ImageError as plugin() does.

@@ -4,13 +4,19 @@
 
 #include <cstdlib>
 
+#include "core/common/install_layout.h"
+
 namespace openfab::image {
 
 std::vector<std::filesystem::path> pluginCandidates() {
   std::vector<std::filesystem::path> paths;
   if (const char* env = std::getenv("OPENFAB_IMAGE_PLUGIN"); env && *env) paths.emplace_back(env);
-  paths.emplace_back(OPENFAB_IMAGE_PLUGIN_BUILT);
-  paths.emplace_back(OPENFAB_IMAGE_PLUGIN_INSTALLED);
+  // An installed program loads the plugin installed beside it, a build-tree
+  // one the plugin built with it (install_layout.h says why not both).
+  if (const auto& prefix = install::installedPrefix())
+    paths.push_back(*prefix / OPENFAB_IMAGE_PLUGIN_INSTALLED);
+  else
+    paths.emplace_back(OPENFAB_IMAGE_PLUGIN_BUILT);
   return paths;
 }
 

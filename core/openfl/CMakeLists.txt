@@ -8,4 +8,3 @@ add_library(openfab_openfl STATIC ${OPENFAB_OPENFL_SOURCES})
 openfab_target_defaults(openfab_openfl)
 target_link_libraries(openfab_openfl PUBLIC openfab_common nlohmann_json::nlohmann_json
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
-target_compile_definitions(openfab_openfl PRIVATE OPENFAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

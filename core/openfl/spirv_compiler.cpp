@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/common/install_layout.h"
 #include "core/openfl/glsl_text.h"
 #include "core/openfl/glslang_includer.h"
 #include "core/openfl/glslang_process.h"
@@ -54,7 +55,7 @@ bool reportLog(const std::string& log, const std::string& glsl, Diagnostics& dia
 
 std::filesystem::path defaultShaderDir() {
   if (const char* dir = std::getenv("OPENFAB_SHADER_DIR"); dir && *dir) return dir;
-  return std::filesystem::path(OPENFAB_SOURCE_DIR) / "shaders";
+  return install::dataDir() / "shaders";
 }
 
 std::vector<std::uint32_t> compileKernel(const std::string& glsl, const std::string& moduleName,

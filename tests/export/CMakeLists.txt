@@ -21,19 +21,12 @@ target_compile_definitions(openfab_export_tests PRIVATE
   ADMESH_EXECUTABLE="${ADMESH_EXECUTABLE}"
   PRUSA_SLICER_EXECUTABLE="${PRUSA_SLICER_EXECUTABLE}")
 
-# `openfab export` end to end, once the lead's main.cpp registers the
-# command (app/openfab/export_command.h): a real world through the engine
-# for two profiles, then the manifest is checked by the test script.
-if(TARGET openfab)
-  file(READ "${PROJECT_SOURCE_DIR}/app/openfab/main.cpp" OPENFAB_MAIN)
-  string(FIND "${OPENFAB_MAIN}" "addExportCommand" OPENFAB_HAS_EXPORT)
-  if(NOT OPENFAB_HAS_EXPORT EQUAL -1)
-    foreach(printer connex500 mipsl-two-material)
-      add_test(NAME openfab_export_cli_${printer}
-        COMMAND ${CMAKE_COMMAND} -DOPENFAB=$<TARGET_FILE:openfab> -DPRINTER=${printer}
-                -DWORLD=${OPENFAB_TEST_DATA}/export/two-materials.fab
-                -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-${printer}
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/export_cli_test.cmake)
-    endforeach()
-  endif()
-endif()
+# `openfab export` end to end: a real world through the engine for two
+# profiles, then the manifest is checked by the test script.
+foreach(printer connex500 mipsl-two-material)
+  add_test(NAME openfab_export_cli_${printer}
+    COMMAND ${CMAKE_COMMAND} -DOPENFAB=$<TARGET_FILE:openfab> -DPRINTER=${printer}
+            -DWORLD=${OPENFAB_TEST_DATA}/export/two-materials.fab
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli-${printer}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/export_cli_test.cmake)
+endforeach()

@@ -26,10 +26,12 @@ set(sanitizers -fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-rec
 
 # The code under test, instrumented for coverage.
 add_library(openfl_fuzzable STATIC ${OPENFAB_OPENFL_SOURCES}
-  ${OPENFAB_ROOT}/core/common/atomic_file.cpp ${OPENFAB_ROOT}/core/common/checksum.cpp)
+  ${OPENFAB_ROOT}/core/common/atomic_file.cpp ${OPENFAB_ROOT}/core/common/checksum.cpp
+  ${OPENFAB_ROOT}/core/common/install_layout.cpp)
 target_include_directories(openfl_fuzzable PUBLIC ${OPENFAB_ROOT})
 target_compile_options(openfl_fuzzable PRIVATE -O1 -g -fsanitize=fuzzer-no-link ${sanitizers})
-target_compile_definitions(openfl_fuzzable PRIVATE OPENFAB_SOURCE_DIR="${OPENFAB_ROOT}")
+target_compile_definitions(openfl_fuzzable PRIVATE OPENFAB_SOURCE_DIR="${OPENFAB_ROOT}"
+  OPENFAB_INSTALL_BINDIR="bin" OPENFAB_INSTALL_DATADIR="share/openfab")
 target_link_libraries(openfl_fuzzable PUBLIC nlohmann_json::nlohmann_json ZLIB::ZLIB
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-static)
 
