@@ -42,33 +42,50 @@ void ErrorCells::clear(std::size_t begin, std::size_t end) {
   for (std::size_t cell = begin; cell < end; ++cell) clear(cell);
 }
 
-void ErrorCells::setBinomial(std::size_t to, std::size_t n, const ErrorCells& lower, const ErrorCells& middle,
-                             const ErrorCells& upper, std::size_t from) {
+void ErrorCells::setRowSums(const ErrorCells& padded) {
   const int C = channels_;
-  // Along x first: x-1 + x+1 + 2x, then across rows the same way; the
-  // doublings are exact, so the sums do not depend on how they are split.
-  auto row = [C](const float* r, std::size_t i) { return (r[i - C] + r[i + C]) + 2 * r[i]; };
+  if (isDense(C)) {
+    float* __restrict out = values_.data();
+    const float* __restrict r = padded.values_.data() + C;
+    for (std::size_t i = 0; i < cells_ * C; ++i) out[i] = (r[i - C] + r[i + C]) + 2 * r[i];
+    return;
+  }
+  for (std::size_t k = 0; k < cells_; ++k) {
+    const ChannelMask* m = &padded.masks_[k + 1];
+    const ChannelMask mask = m[-1] | m[0] | m[1];
+    clear(k);
+    masks_[k] = mask;
+    float* out = &values_[k * C];
+    const float* r = &padded.values_[(k + 1) * C];
+    for (ChannelMask b = mask; b; b &= b - 1) {
+      const int ch = std::countr_zero(b);
+      out[ch] = (r[ch - C] + r[ch + C]) + 2 * r[ch];
+    }
+  }
+}
+
+void ErrorCells::setColumnSums(std::size_t to, std::size_t n, const ErrorCells& lower, const ErrorCells& middle,
+                               const ErrorCells& upper) {
+  const int C = channels_;
   if (isDense(C)) {
     float* __restrict out = &values_[to * C];
-    const float* __restrict a = &lower.values_[from * C];
-    const float* __restrict b = &middle.values_[from * C];
-    const float* __restrict c = &upper.values_[from * C];
-    for (std::size_t i = 0; i < n * C; ++i) out[i] = (row(a, i) + row(c, i)) + 2 * row(b, i);
+    const float* __restrict a = lower.values_.data();
+    const float* __restrict b = middle.values_.data();
+    const float* __restrict c = upper.values_.data();
+    for (std::size_t i = 0; i < n * C; ++i) out[i] = (a[i] + c[i]) + 2 * b[i];
     return;
   }
   for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t f = from + k;
-    ChannelMask mask = 0;
-    for (const ErrorCells* r : {&lower, &middle, &upper}) mask |= r->masks_[f - 1] | r->masks_[f] | r->masks_[f + 1];
+    const ChannelMask mask = lower.masks_[k] | middle.masks_[k] | upper.masks_[k];
     clear(to + k);
     masks_[to + k] = mask;
     float* out = &values_[(to + k) * C];
-    const float* a = &lower.values_[f * C];
-    const float* b = &middle.values_[f * C];
-    const float* c = &upper.values_[f * C];
+    const float* a = &lower.values_[k * C];
+    const float* b = &middle.values_[k * C];
+    const float* c = &upper.values_[k * C];
     for (ChannelMask m = mask; m; m &= m - 1) {
-      const std::size_t ch = std::countr_zero(m);
-      out[ch] = (row(a, ch) + row(c, ch)) + 2 * row(b, ch);
+      const int ch = std::countr_zero(m);
+      out[ch] = (a[ch] + c[ch]) + 2 * b[ch];
     }
   }
 }

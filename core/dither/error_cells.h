@@ -85,13 +85,17 @@ class ErrorCells {
   // Either kind: zeroes the cell, or cells [begin, end).
   void clear(std::size_t cell);
   void clear(std::size_t begin, std::size_t end);
-  // Cells [to, to + n) become the 3x3 binomial sums (1 2 1 by 1 2 1, not
-  // normalised) of rows `lower`, `middle`, `upper` around their cells
-  // [from, from + n): the gather form of every cell of those rows sending
-  // to its 3x3 neighbours. The rows need a cell either side: from >= 1 and
-  // from + n < their size.
-  void setBinomial(std::size_t to, std::size_t n, const ErrorCells& lower, const ErrorCells& middle,
-                   const ErrorCells& upper, std::size_t from);
+  // The 3x3 binomial sum (1 2 1 by 1 2 1, not normalised) of a row of
+  // cells, in two passes, the gather form of every cell sending to its 3x3
+  // neighbours. Along the row, once per row: cell k becomes
+  // (p[k] + p[k+2]) + 2 p[k+1] of the row `padded`, which has a cell of
+  // padding either side (cells_ + 2 cells). Across rows: cells [to, to +
+  // n) become (lower + upper) + 2 middle of the row sums' cells [0, n).
+  // The doublings are exact, so the sums do not depend on the split, and
+  // each row's sums serve the three rows around it.
+  void setRowSums(const ErrorCells& padded);
+  void setColumnSums(std::size_t to, std::size_t n, const ErrorCells& lower, const ErrorCells& middle,
+                     const ErrorCells& upper);
 
  private:
   std::size_t cells_ = 0;

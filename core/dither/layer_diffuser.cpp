@@ -57,7 +57,8 @@ LayerDiffuser::LayerDiffuser(const engine::MixtureGrid& mixtures, const Material
   next_.reset(nx, C);
   if (plane) {
     for (ErrorCells& row : up_) row.reset(nx + 2, C);
-    zero_.reset(nx + 2, C);
+    for (ErrorCells& row : across_) row.reset(nx, C);
+    zero_.reset(nx, C);
   }
 }
 
@@ -282,9 +283,11 @@ template <bool kVolume, int kDir, int kDense>
 
 void LayerDiffuser::sendUp(int y) {
   // Rows y-2..y are in the buffers; rows outside the layer send nothing.
-  auto inside = [&](int row) { return row >= 0 && row < ny_; };
-  auto sent = [&](int row) -> const ErrorCells& { return inside(row) ? up_[row % 3] : zero_; };
-  auto anySent = [&](int row) { return inside(row) && upSent_[row % 3]; };
+  auto anySent = [&](int row) { return row >= 0 && row < ny_ && upSent_[row % 3]; };
+  // Row y is done: its sums along x serve plane rows y-1..y+1. A row that
+  // sent nothing holds zeros, and zero_ stands for it.
+  if (upSent_[y % 3]) across_[y % 3].setRowSums(up_[y % 3]);
+  auto sums = [&](int row) -> const ErrorCells& { return anySent(row) ? across_[row % 3] : zero_; };
   const std::size_t nx = nx_;
   // This layer has read plane row y-1 (and, after its last row, row y):
   // it now takes what this layer sends up.
@@ -293,7 +296,7 @@ void LayerDiffuser::sendUp(int y) {
     if (zero)
       plane_->cells.clear(row * nx, (row + 1) * nx);
     else
-      plane_->cells.setBinomial(row * nx, nx, sent(row - 1), sent(row), sent(row + 1), 1);
+      plane_->cells.setColumnSums(row * nx, nx, sums(row - 1), sums(row), sums(row + 1));
     plane_->zeroRows[row] = zero;
   };
   if (y >= 1) write(y - 1);

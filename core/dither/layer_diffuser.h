@@ -35,8 +35,8 @@ struct ErrorPlane {
 class LayerDiffuser {
  public:
   // In-layer: this row, next row; Volume: also what the last three rows
-  // send up, and a row of zeros.
-  static constexpr int kRowBuffers = 6;
+  // send up, their sums along x, and a row of zeros.
+  static constexpr int kRowBuffers = 9;
 
   // `plane` null: Layer mode (Floyd-Steinberg in the layer only). Otherwise
   // Volume mode: `plane` holds, per cell of the layer, the error sent up
@@ -86,9 +86,10 @@ class LayerDiffuser {
   float upScale_[2][4][4];
   ErrorCells cur_, next_;
   // Volume: what row y sends up, in up_[y % 3], one cell of padding either
-  // side, and whether any voxel of it sent anything; zero_ stands for the
-  // rows outside the layer.
-  ErrorCells up_[3], zero_;
+  // side, and whether any voxel of it sent anything; once the row is done,
+  // its sums along x in across_[y % 3] (ErrorCells::setRowSums). zero_
+  // stands for the rows outside the layer.
+  ErrorCells up_[3], across_[3], zero_;
   bool upSent_[3] = {};
   std::vector<float> e_;  // sparse: corrected error of the voxel being visited; zero between voxels
   std::size_t base_ = 0;
