@@ -42,6 +42,62 @@ std::vector<TopTriangle> snapTriangles(std::span<const std::array<glm::dvec3, 3>
   return out;
 }
 
+// One column's step along a row of a triangle, for the exact crossing
+// without a division per column. Along the row the edge functions and the
+// numerator N = w0 z0 + w1 z1 + w2 z2 grow by constants, and their sum,
+// twice the area, is constant. The first centre at or above N / area is
+// q = ceil(a / u), a = N - kHalfVoxel area, u = kSubdivisions area; kept
+// as a = q u - r with 0 <= r < u, a step of a by da = dq u - dr moves q by
+// dq and r by dr, less one u when r reaches it. All integer, so every
+// column gets the value the exact division would give it.
+struct RowStep {
+  i64 w[3];  // edge functions' steps
+  i128 area, unit;
+  i64 first;   // dq
+  i128 slack;  // dr
+};
+
+i64 floorDiv(i64 a, i64 b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }  // b > 0
+
+// The columns [first, last] within [c0, c1] whose centres on row yc the
+// triangle covers (top-left rule): each edge function is linear along the
+// row, so each edge bounds the span on one side, found by one exact
+// division rather than a test per column of the triangle's box (a fan of
+// long thin triangles covers a small part of its boxes).
+std::pair<i64, i64> coveredColumns(const TopTriangle& t, const bool tl[3], const RowStep& step, i64 yc, i64 c0, i64 c1) {
+  const i64 xc = voxel::VoxelFrame::centreFixed(c0);
+  const i64 w[3] = {edge(t.x[1], t.y[1], t.x[2], t.y[2], xc, yc), edge(t.x[2], t.y[2], t.x[0], t.y[0], xc, yc),
+                    edge(t.x[0], t.y[0], t.x[1], t.y[1], xc, yc)};
+  i64 lo = 0, hi = c1 - c0;
+  for (int e = 0; e < 3; ++e) {
+    // Covered at step k: w + k d >= m, with m 0 on a top-left edge, else 1.
+    const i64 m = tl[e] ? 0 : 1, d = step.w[e];
+    if (d > 0)
+      lo = std::max(lo, -floorDiv(w[e] - m, d));
+    else if (d < 0)
+      hi = std::min(hi, floorDiv(w[e] - m, -d));
+    else if (w[e] < m)
+      return {1, 0};
+  }
+  return {c0 + lo, c0 + hi};
+}
+
+RowStep rowStep(const TopTriangle& t) {
+  RowStep s;
+  // edge(a, b, p) falls by (by - ay) per unit of px; a column is kSubdivisions.
+  s.w[0] = -(t.y[2] - t.y[1]) * voxel::kSubdivisions;
+  s.w[1] = -(t.y[0] - t.y[2]) * voxel::kSubdivisions;
+  s.w[2] = -(t.y[1] - t.y[0]) * voxel::kSubdivisions;
+  s.area = i128(edge(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2]));
+  s.unit = voxel::kSubdivisions * s.area;
+  const i128 da = i128(s.w[0]) * t.z[0] + i128(s.w[1]) * t.z[1] + i128(s.w[2]) * t.z[2];
+  // dq = ceil(da / u): the exact rational rule with the half-voxel offset
+  // added back, so that it cancels.
+  s.first = voxel::firstCentreAtOrAbove(da + voxel::kHalfVoxel * s.area, s.area);
+  s.slack = i128(s.first) * s.unit - da;
+  return s;
+}
+
 }  // namespace
 
 SupportMap::SupportMap(const voxel::VoxelFrame& frame, const ColumnWindow& window)
@@ -76,30 +132,34 @@ void SupportMap::addTriangles(std::span<const std::array<glm::dvec3, 3>> in) {
       const i64 c1 = std::min<i64>(voxel::lastCentreAtOrBelow(xMax), window_.colHi - 1);
       if (r0 > r1 || c0 > c1) continue;
       // The highest top the triangle can give a column: columns already at
-      // or above it (under the dome's top, everywhere its bottom lies) skip
-      // the exact test and its 128-bit division.
+      // or above it (under the dome's top, everywhere its bottom lies) keep
+      // their height.
       const i64 highest = voxel::firstCentreAtOrAbove(std::max({t.z[0], t.z[1], t.z[2]}));
-      const bool tl0 = topLeft(t.x[1], t.y[1], t.x[2], t.y[2]);
-      const bool tl1 = topLeft(t.x[2], t.y[2], t.x[0], t.y[0]);
-      const bool tl2 = topLeft(t.x[0], t.y[0], t.x[1], t.y[1]);
+      if (highest <= 0) continue;  // a bottom face: every column is at 0 or above
+      const bool tl[3] = {topLeft(t.x[1], t.y[1], t.x[2], t.y[2]), topLeft(t.x[2], t.y[2], t.x[0], t.y[0]),
+                          topLeft(t.x[0], t.y[0], t.x[1], t.y[1])};
+      const RowStep step = rowStep(t);
       for (i64 row = r0; row <= r1; ++row) {
         const i64 yc = voxel::VoxelFrame::centreFixed(row);
+        const auto [first, last] = coveredColumns(t, tl, step, yc, c0, c1);
+        if (first > last) continue;
         std::uint16_t* heights = height_.data() + std::size_t(row - window_.rowLo) * window_.width();
-        for (i64 col = c0; col <= c1; ++col) {
-          if (heights[col - window_.colLo] >= highest) continue;
-          const i64 xc = voxel::VoxelFrame::centreFixed(col);
-          const i64 w0 = edge(t.x[1], t.y[1], t.x[2], t.y[2], xc, yc);
-          const i64 w1 = edge(t.x[2], t.y[2], t.x[0], t.y[0], xc, yc);
-          const i64 w2 = edge(t.x[0], t.y[0], t.x[1], t.y[1], xc, yc);
-          if (!covers(w0, tl0) || !covers(w1, tl1) || !covers(w2, tl2)) continue;
-          // The layers strictly below the crossing are the height: up to the
-          // first centre at or above it (the same voxel-centre rule as
-          // voxelization).
-          const i128 W = i128(w0) + w1 + w2;
-          const i128 N = i128(w0) * t.z[0] + i128(w1) * t.z[1] + i128(w2) * t.z[2];
-          const i64 first = std::clamp<i64>(voxel::firstCentreAtOrAbove(N, W), 0, kMaxLayers);
+        // The layers strictly below the crossing are the height: up to the
+        // first centre at or above it (the same voxel-centre rule as
+        // voxelization), exactly for the span's first column, then stepped
+        // along it (RowStep).
+        const i64 xc = voxel::VoxelFrame::centreFixed(first);
+        const i128 N = i128(edge(t.x[1], t.y[1], t.x[2], t.y[2], xc, yc)) * t.z[0] +
+                       i128(edge(t.x[2], t.y[2], t.x[0], t.y[0], xc, yc)) * t.z[1] +
+                       i128(edge(t.x[0], t.y[0], t.x[1], t.y[1], xc, yc)) * t.z[2];
+        i64 layer = voxel::firstCentreAtOrAbove(N, step.area);
+        i128 slack = i128(layer) * step.unit - (N - voxel::kHalfVoxel * step.area);
+        for (i64 col = first; col <= last; ++col) {
           std::uint16_t& height = heights[col - window_.colLo];
-          height = std::max(height, static_cast<std::uint16_t>(first));
+          if (height < highest) height = std::max(height, static_cast<std::uint16_t>(std::clamp<i64>(layer, 0, kMaxLayers)));
+          layer += step.first;
+          slack += step.slack;
+          if (slack >= step.unit) slack -= step.unit, layer -= 1;
         }
       }
     }

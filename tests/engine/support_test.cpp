@@ -17,10 +17,13 @@ world::FabWorld tShape() {
   return w;
 }
 
-TEST(Support, FillsExactlyTheEmptyVoxelsBelowTheOverhang) {
-  const auto w = tShape();
-  testing::MemorySink sink;
-  engine::render(w, {}, sink);
+// Checks every column of a render: support fills exactly the empty voxels
+// below the column's highest part voxel (material slot 1), and returns how
+// many voxels it filled. A column whose top surface lies less than a voxel
+// above its bottom one (at a curved part's silhouette) holds no part voxel
+// but may hold support below the sliver: `slivers` counts them.
+std::int64_t expectSupportExactlyBelowParts(const world::FabWorld& w, const testing::MemorySink& sink,
+                                            int* slivers = nullptr) {
   const int supportSlot = w.printer.slotOf(9);
   const auto& info = sink.info();
   std::int64_t support = 0;
@@ -30,6 +33,14 @@ TEST(Support, FillsExactlyTheEmptyVoxelsBelowTheOverhang) {
       int top = -1;  // highest part voxel of the column
       for (const auto& [k, layer] : sink.layers())
         if (sink.at(i, j, k) == 1) top = std::max(top, k);
+      if (top < 0 && slivers) {
+        for (const auto& [k, layer] : sink.layers())
+          if (sink.at(i, j, k) == supportSlot) {
+            ++*slivers;
+            break;
+          }
+        continue;
+      }
       for (const auto& [k, layer] : sink.layers()) {
         const int slot = sink.at(i, j, k);
         if (slot == supportSlot) {
@@ -40,10 +51,34 @@ TEST(Support, FillsExactlyTheEmptyVoxelsBelowTheOverhang) {
         }
       }
     }
+  return support;
+}
+
+TEST(Support, FillsExactlyTheEmptyVoxelsBelowTheOverhang) {
+  const auto w = tShape();
+  testing::MemorySink sink;
+  engine::render(w, {}, sink);
   // The overhang is the bar minus the stem: (80 - 20) x 20 columns, each
   // with the 50 layers below the bar.
-  EXPECT_EQ(support, 60 * 20 * 50);
+  EXPECT_EQ(expectSupportExactlyBelowParts(w, sink), 60 * 20 * 50);
   EXPECT_EQ(sink.count(1), 20 * 20 * 50 + 80 * 20 * 10);
+}
+
+TEST(Support, ReachesTheCurvedUndersideOfAFloatingSphereExactly) {
+  // Every triangle of the sphere is tilted, so each column's top comes
+  // from the exact crossing stepped along the map's rows, which must agree
+  // with where voxelization puts the part's highest voxel.
+  auto w = testing::emptyWorld(254, 0.1, {20, 20, 20});
+  w.addMaterial(9, "support", {128, 128, 128});
+  w.printer.supportMaterialId = 9;
+  testing::addObject(w, "ball", testing::sphereMesh({10.013, 9.971, 6.037}, 3.3, 24), 1);
+  testing::MemorySink sink;
+  engine::render(w, {}, sink);
+  int slivers = 0;
+  // About pi 33^2 columns of support under the ball, 3.3 mm of which the
+  // lowest is 2.7 mm above the plate.
+  EXPECT_GT(expectSupportExactlyBelowParts(w, sink, &slivers), 3400 * 27);
+  EXPECT_LT(slivers, 20);
 }
 
 TEST(Support, CanBeSwitchedOff) {
