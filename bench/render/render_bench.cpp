@@ -100,6 +100,10 @@ int run(int argc, char** argv) {
   double liftMm = 0;
   app.add_option("--lift-mm", liftMm, "Raise the armadillo off the plate (room for a displacement below it)");
   app.add_option("--world", worldFile, "A fab world to render instead of the armadillo, scaled to --height-in along its longest side");
+  std::string fabletCache;
+  app.add_option("--fablet-cache", fabletCache,
+                 "Compile fablets through this content-addressed cache folder, as `openfab render` does with "
+                 "~/.cache/openfab/fablets (default: in memory, so compiling counts)");
   std::pair<int, int> slices1{0, 0};
   app.add_option("--slices", slices1, "Render only slices A..B (1-based, inclusive), to profile one height of a large print")
       ->delimiter(':');
@@ -122,9 +126,12 @@ int run(int argc, char** argv) {
   options.threads = threads;
   options.jobName = "armadillo";
   options.dither = dither;  // empty: the world's own
-  // The fablet is compiled in memory, so compile time is part of the
-  // measured start-up (and of the time to the first slice).
-  options.stages = std::make_shared<fablet::FabletRuntime>()->stageFactory();
+  // By default the fablet is compiled in memory, so compile time is part
+  // of the measured start-up (and of the time to the first slice); with a
+  // cache that holds it, a run starts as a repeated `openfab render` does.
+  fablet::RuntimeOptions runtime;
+  runtime.cacheRoot = fabletCache;
+  options.stages = std::make_shared<fablet::FabletRuntime>(runtime)->stageFactory();
   if (slices1.first > 0) options.layers = std::pair{slices1.first - 1, slices1.second - 1};
   int slices = 0;
   options.progress = [&](const engine::Progress& p) { slices = p.layersTotal; };
@@ -171,6 +178,7 @@ int run(int argc, char** argv) {
   if (occupied >= 0) result["occupied_voxels"] = occupied;
   if (!fablet.empty()) result["uniforms"] = nlohmann::json::parse(uniforms);
   if (!dither.empty()) result["dither"] = dither;
+  result["fablets"] = fabletCache.empty() ? "compiled" : "cached";
   if (json.empty()) std::printf("%s\n", result.dump(2).c_str());
   else writeFileAtomically(json, result.dump(2) + "\n");
   return 0;

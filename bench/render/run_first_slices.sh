@@ -3,7 +3,10 @@
 # 12 inches, where the target is 1 s), three runs each, rendering slice 1
 # alone: placement and the first slab are what a whole run does before
 # its first slice, and a whole 12-inch run takes up to three quarters of
-# an hour on a slow machine. Writes bench/results/first_slice.json.
+# an hour on a slow machine. Each workload runs three times compiling its
+# fablets in memory, then three times from a fablet cache that a first run
+# filled (how a repeated `openfab render` starts). Writes
+# bench/results/first_slice.json.
 #   bench/render/run_first_slices.sh [BUILD_DIR] [SIZE]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -12,11 +15,24 @@ size="${2:-12}"
 bin="$build/bench/render/openfab_bench_render"
 source "$root/bench/render/workloads.sh"
 tmp="$(mktemp -d)"
-for run in 1 2 3; do
-  "$bin" --height-in "$size" --slices 1:1 "${spikes_args[@]}" --json "$tmp/spikes_png_${size}_$run.json"
-  for world in "${world_samples[@]}"; do
-    "$bin" --height-in "$size" --slices 1:1 --world "$root/samples/$world.fab" --json "$tmp/world_${world}_${size}_$run.json"
+cache="$(mktemp -d)" prime="$(mktemp)"
+runs() {  # runs TAG [ARGS...]: three first slices of every workload
+  local tag="$1"; shift
+  for run in 1 2 3; do
+    "$bin" --height-in "$size" --slices 1:1 "${spikes_args[@]}" "$@" --json "$tmp/spikes_png_${size}_${tag}_$run.json"
+    for world in "${world_samples[@]}"; do
+      "$bin" --height-in "$size" --slices 1:1 --world "$root/samples/$world.fab" "$@" \
+        --json "$tmp/world_${world}_${size}_${tag}_$run.json"
+    done
   done
+}
+runs compiled
+# Fill the cache, then time the runs that find their fablets in it.
+"$bin" --height-in 1 --slices 1:1 "${spikes_args[@]}" --fablet-cache "$cache" --json "$prime"
+for world in "${world_samples[@]}"; do
+  "$bin" --height-in 1 --slices 1:1 --world "$root/samples/$world.fab" --fablet-cache "$cache" --json "$prime"
 done
+runs cached --fablet-cache "$cache"
+rm -rf "$cache" "$prime"
 mkdir -p "$root/bench/results"
 "$root/bench/render/merge_runs.py" "$tmp" "$root/bench/results/first_slice.json"
