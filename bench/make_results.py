@@ -71,14 +71,16 @@ if first:
     # Runs of slice 1 alone, by workload: the median and the spread.
     by = {}
     for r in first["runs"]:
-        by.setdefault((r["benchmark"], r["height_in"]), []).append(r)
+        by.setdefault((r["benchmark"], r["height_in"], r.get("fablets", "compiled")), []).append(r)
     lines += ["", "Time to the first slice, rendering slice 1 alone (bench/render/run_first_slices.sh; "
-              "target 1 s at 12 inches):", "",
-              "| workload | size | runs | first slice, median | fastest | slowest | peak RSS |", "|---|---|---|---|---|---|---|"]
-    for (name, size), rs in sorted(by.items()):
+              "target 1 s at 12 inches). Fablets *compiled*: in memory, as the first render of an edited "
+              "fablet; *cached*: found in the fablet cache, as a repeated `openfab render`:", "",
+              "| workload | size | fablets | runs | first slice, median | fastest | slowest | peak RSS |",
+              "|---|---|---|---|---|---|---|---|"]
+    for (name, size, fablets), rs in sorted(by.items()):
         t = sorted(r["first_slice_seconds"] for r in rs)
-        lines.append(f"| {name} | {size:g} in | {len(t)} | {t[len(t) // 2]:.2f} s | {t[0]:.2f} s | {t[-1]:.2f} s | "
-                     f"{max(r['peak_rss_bytes'] for r in rs) >> 20} MB |")
+        lines.append(f"| {name} | {size:g} in | {fablets} | {len(t)} | {t[len(t) // 2]:.2f} s | {t[0]:.2f} s | "
+                     f"{t[-1]:.2f} s | {max(r['peak_rss_bytes'] for r in rs) >> 20} MB |")
 lines += ["", "Thesis, for comparison: " + ", ".join(
     f"{k} {v / 1e6:.2f} M voxels/s" for k, v in THESIS.items()) + " (target: 100 times these).", ""]
 
