@@ -24,9 +24,9 @@ std::filesystem::path shaderDirOf(const CompileOptions& options) {
   return options.shaderDir.empty() ? defaultShaderDir() : options.shaderDir;
 }
 
-std::string hashWith(std::string_view source, const CompileOptions& options, const StdlibCatalog& stdlib) {
+std::string hashWith(std::string_view source, const CompileOptions& options) {
   std::string settings = std::string(kCompilerVersion) + "|loop=" + std::to_string(options.loopLimit) +
-                         "|stdlib=" + crc32Hex(stdlib.fingerprint());
+                         "|stdlib=" + crc32Hex(stdlibFingerprint(shaderDirOf(options)));
   return crc32Hex(crcOf(source)) + crc32Hex(crcOf(settings));
 }
 
@@ -40,7 +40,7 @@ CompiledModule build(const std::string& glsl, const std::string& name, const Com
 }  // namespace
 
 std::string fabletContentHash(std::string_view source, const CompileOptions& options) {
-  return hashWith(source, options, StdlibCatalog::cached(shaderDirOf(options)));
+  return hashWith(source, options);
 }
 
 CompiledFablet compileFablet(std::string_view source, const std::string& path, const CompileOptions& options) {
@@ -58,7 +58,7 @@ CompiledFablet compileFablet(std::string_view source, const std::string& path, c
 
   CompiledFablet compiled;
   compiled.name = fablet->name;
-  compiled.contentHash = hashWith(source, options, stdlib);
+  compiled.contentHash = hashWith(source, options);
   KernelOptions kernel{options.loopLimit};
   if (fablet->surface.present)
     compiled.surface = build(emitSurfaceKernel(*fablet, kernel), fablet->name + ".surface", options, diagnostics);

@@ -1,5 +1,8 @@
 #include "core/openfl/stdlib_catalog.h"
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -97,7 +100,6 @@ StdlibCatalog StdlibCatalog::scan(const std::filesystem::path& shaderDir) {
   if (!shader.preprocess(GetDefaultResources(), 450, ENoProfile, false, false, messages, &preprocessed, includer))
     return catalog;
   catalog.addSource(preprocessed);
-  catalog.fingerprint_ = crc32Of({reinterpret_cast<const std::uint8_t*>(preprocessed.data()), preprocessed.size()});
   return catalog;
 }
 
@@ -121,6 +123,22 @@ std::vector<const StdlibFunction*> StdlibCatalog::named(std::string_view name) c
   for (const StdlibFunction& fn : functions_)
     if (fn.name == name) found.push_back(&fn);
   return found;
+}
+
+std::uint32_t stdlibFingerprint(const std::filesystem::path& shaderDir) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(shaderDir / "openfl", ec))
+    if (entry.is_regular_file(ec)) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::string all;
+  for (const auto& file : files) {
+    std::ifstream in(file, std::ios::binary);
+    all += file.filename().string() + '\0';
+    all.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    all += '\0';
+  }
+  return crc32Of({reinterpret_cast<const std::uint8_t*>(all.data()), all.size()});
 }
 
 }  // namespace openfab::openfl

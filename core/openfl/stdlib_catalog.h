@@ -33,12 +33,16 @@ class StdlibCatalog {
   void addSource(std::string_view glsl);
 
   std::vector<const StdlibFunction*> named(std::string_view name) const;
-  // CRC-32 of the preprocessed library, part of the fablet cache key.
-  std::uint32_t fingerprint() const { return fingerprint_; }
 
  private:
   std::vector<StdlibFunction> functions_;
-  std::uint32_t fingerprint_ = 0;
 };
+
+// CRC-32 of the library's files (`shaderDir`/openfl/*, names and bytes in
+// name order), part of the fablet cache key. Read straight from the files,
+// not from a scan: glslang builds its built-in symbol tables even to
+// preprocess, a third of a second on one core that a cache hit (a repeated
+// `openfab render`) would otherwise spend before its first slice.
+std::uint32_t stdlibFingerprint(const std::filesystem::path& shaderDir);
 
 }  // namespace openfab::openfl

@@ -1,3 +1,8 @@
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "core/openfl/spirv_compiler.h"
@@ -32,7 +37,25 @@ TEST(StdlibCatalog, ReadsTheRepositoryLibraryIncludingMacroMadeFunctions) {
   EXPECT_EQ(catalog.named("perlin").size(), 2u);      // vec3 and vec2
   EXPECT_EQ(catalog.named("turbulence").size(), 2u);  // defined by a macro
   EXPECT_FALSE(catalog.named("feature_transition").empty());
-  EXPECT_NE(catalog.fingerprint(), 0u);
+}
+
+TEST(StdlibCatalog, FingerprintFollowsEveryLibraryFileAndNothingElse) {
+  // A copy of the library: the same fingerprint; an edit to any file of
+  // it, or a new file, changes it (fablets compiled against the old
+  // library must miss the cache); a file outside openfl/ does not.
+  const auto dir = std::filesystem::temp_directory_path() / ("openfab-stdlib-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::copy(defaultShaderDir(), dir, std::filesystem::copy_options::recursive);
+  const std::uint32_t original = stdlibFingerprint(defaultShaderDir());
+  EXPECT_EQ(stdlibFingerprint(dir), original);
+  std::ofstream(dir / "README.md", std::ios::app) << "\nnot part of the library\n";
+  EXPECT_EQ(stdlibFingerprint(dir), original);
+  std::ofstream(dir / "openfl" / "noise.glsl", std::ios::app) << "\n// edited\n";
+  const std::uint32_t edited = stdlibFingerprint(dir);
+  EXPECT_NE(edited, original);
+  std::ofstream(dir / "openfl" / "extra.glsl") << "float ofl_extra(float x) { return x; }\n";
+  EXPECT_NE(stdlibFingerprint(dir), edited);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
