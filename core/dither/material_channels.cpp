@@ -33,12 +33,19 @@ bool MaterialChannels::addFrom(const engine::MixtureGrid& mixtures) {
       const auto materials = mixtures.materials(v);
       for (const engine::MaterialSlot s : materials) present |= std::uint64_t(1) << ((s - 1) & 63);
     }
-    if (!(present & ~seen)) return;
-    for (std::size_t v = k * kChunk; v < end; ++v) {
+    // The search stops once each new slot of the chunk is placed: it
+    // appears early in the chunk, as a rule, which the whole scan of the
+    // first slab paid for twice (a tenth of a second of the 12-inch
+    // amber's first slice).
+    std::uint64_t wanted = present & ~seen;
+    for (std::size_t v = mixtures.nextSolid(k * kChunk, end); wanted && v < end; v = mixtures.nextSolid(v + 1, end)) {
       const auto materials = mixtures.materials(v);
       for (std::size_t i = 0; i < materials.size(); ++i) {
         const engine::MaterialSlot s = materials[i];
-        if (channel_[s] < 0 && first[s] == kNone) first[s] = std::uint64_t(v) * engine::kMaxMaterialsPerVoxel + i;
+        const std::uint64_t bit = std::uint64_t(1) << ((s - 1) & 63);
+        if (!(wanted & bit)) continue;
+        first[s] = std::uint64_t(v) * engine::kMaxMaterialsPerVoxel + i;
+        wanted &= ~bit;
       }
     }
   });
