@@ -51,3 +51,6 @@ diff -r -x manifest.json "$work/unpacked" "$work/built" || fail "the unpacked an
 # --version exits before any window opens, so no display is needed.
 QT_QPA_PLATFORM=offscreen "$usr/bin/openfab-studio" --version | grep -q "OpenFab Studio" || fail "the unpacked Studio does not start"
 echo "deb_test: $(basename "${deb[0]}") unpacks and runs on its own files"
+# Passed: only the package stays (the staged and unpacked trees are a few
+# hundred MB).
+rm -rf "$work/root" "$work/pkg/_CPack_Packages" "$work/unpacked" "$work/built" "$work/export" "$work/cache"
