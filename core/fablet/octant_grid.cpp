@@ -20,10 +20,6 @@ std::uint64_t OctantGrid::key(const glm::ivec3& cell) {
   return part(cell.x) | part(cell.y) << 21 | part(cell.z) << 42;
 }
 
-glm::vec3 OctantGrid::voxelCentre(const glm::ivec3& v) const {
-  return glm::vec3(frame_.centreMm(v.x, 0), frame_.centreMm(v.y, 1), frame_.centreMm(v.z, 2));
-}
-
 glm::vec3 OctantGrid::cellCentre(const glm::ivec3& c) const {
   return voxelCentre((c << kCellBits) + glm::ivec3(1 << (kCellBits - 1))) - 0.5f * glm::vec3(frame_.voxelSizeMm);
 }

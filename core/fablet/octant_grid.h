@@ -88,9 +88,11 @@ class OctantGrid {
     const Cell* cell_ = nullptr;
   };
 
-  // Centres in printer mm: of a voxel, and of a cell (the corner its
-  // middle voxels share).
-  glm::vec3 voxelCentre(const glm::ivec3& v) const;
+  // Centres in printer mm: of a voxel (inline: queries ask once per
+  // voxel), and of a cell (the corner its middle voxels share).
+  glm::vec3 voxelCentre(const glm::ivec3& v) const {
+    return glm::vec3(frame_.centreMm(v.x, 0), frame_.centreMm(v.y, 1), frame_.centreMm(v.z, 2));
+  }
   glm::vec3 cellCentre(const glm::ivec3& c) const;
   float cellRadius() const { return halfDiagonal_; }         // centre to corner
   float octantRadius() const { return 0.5f * halfDiagonal_; }
