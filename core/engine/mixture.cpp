@@ -74,16 +74,27 @@ std::size_t MixtureGrid::skipVoid(std::size_t v, std::size_t end) const {
   return end;
 }
 
-void MixtureGrid::copy(std::size_t to, const MixtureGrid& from, std::size_t v) {
-  const int n = std::min<int>(from.count_[v], capacity_);
-  // A plain loop: for a handful of entries a memmove call costs more.
-  const MaterialSlot* fromSlots = from.slots_.data() + v * from.capacity_;
-  const std::uint16_t* fromUnits = from.units_.data() + v * from.stored();
-  MaterialSlot* toSlots = slots_.data() + to * capacity_;
-  std::uint16_t* toUnits = units_.data() + to * stored();
-  for (int i = 0; i < n; ++i) toSlots[i] = fromSlots[i];
-  for (int i = 0; i + 1 < n; ++i) toUnits[i] = fromUnits[i];
-  count_[to] = static_cast<std::uint8_t>(n);
+void MixtureGrid::copy(std::size_t to, const MixtureGrid& from, std::size_t v, std::size_t voxels) {
+  if (from.capacity_ == capacity_) {
+    // The same layout: the run's three arrays at once (entries past a
+    // voxel's count come along, unread). Per voxel this was 4.5 % of the
+    // Studio's edit to slice.
+    std::copy_n(from.count_.data() + v, voxels, count_.data() + to);
+    std::copy_n(from.slots_.data() + v * capacity_, voxels * capacity_, slots_.data() + to * capacity_);
+    std::copy_n(from.units_.data() + v * stored(), voxels * stored(), units_.data() + to * stored());
+    return;
+  }
+  for (std::size_t k = 0; k < voxels; ++k, ++to, ++v) {
+    const int n = std::min<int>(from.count_[v], capacity_);
+    // A plain loop: for a handful of entries a memmove call costs more.
+    const MaterialSlot* fromSlots = from.slots_.data() + v * from.capacity_;
+    const std::uint16_t* fromUnits = from.units_.data() + v * from.stored();
+    MaterialSlot* toSlots = slots_.data() + to * capacity_;
+    std::uint16_t* toUnits = units_.data() + to * stored();
+    for (int i = 0; i < n; ++i) toSlots[i] = fromSlots[i];
+    for (int i = 0; i + 1 < n; ++i) toUnits[i] = fromUnits[i];
+    count_[to] = static_cast<std::uint8_t>(n);
+  }
 }
 
 void MixtureGrid::setSingle(std::size_t v, MaterialSlot material) {

@@ -90,9 +90,10 @@ class MixtureGrid {
   // largest takes the rest, so the shares sum to exactly 1. An empty result
   // leaves the voxel void.
   void set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities);
-  // Voxel v of `from` as it is (already filtered and normalised), into
-  // voxel `to`; `from` may have a larger capacity if the voxel fits.
-  void copy(std::size_t to, const MixtureGrid& from, std::size_t v);
+  // Voxels [v, v + voxels) of `from` as they are (already filtered and
+  // normalised), into [to, to + voxels); `from` may have a larger
+  // capacity if the voxels fit.
+  void copy(std::size_t to, const MixtureGrid& from, std::size_t v, std::size_t voxels = 1);
   // Single-material shortcuts: one voxel, or the run [begin, end).
   void setSingle(std::size_t v, MaterialSlot material);
   void fillSingle(std::size_t begin, std::size_t end, MaterialSlot material);

@@ -59,6 +59,33 @@ TEST(MixtureGrid, CopyKeepsAVoxelAsItIs) {
   EXPECT_EQ(narrow.size(0), 0);
 }
 
+TEST(MixtureGrid, CopiesARunOfVoxelsAsTheyAre) {
+  // The same capacity copies the run at once, a smaller one voxel by
+  // voxel; both must read back every voxel as the source holds it.
+  MixtureGrid from(6, 3);
+  const MaterialSlot slots[] = {3, 9, 4};
+  const float amounts[] = {0.2f, 0.6f, 0.1f};
+  from.set(1, slots, amounts);
+  from.set(2, std::span(slots, 2), std::span(amounts, 2));
+  from.setSingle(3, 7);
+  from.set(4, std::span(slots + 1, 2), std::span(amounts + 1, 2));
+  for (int capacity : {3, 2}) {
+    MixtureGrid to(5, capacity);
+    to.fillSingle(0, 5, 5);
+    to.copy(1, from, 2, 3);  // voxels 2, 3, 4 into 1, 2, 3
+    EXPECT_EQ(to.size(0), 1);
+    EXPECT_EQ(to.materials(0)[0], 5);
+    for (std::size_t k = 0; k < 3; ++k) {
+      ASSERT_EQ(to.size(1 + k), from.size(2 + k)) << capacity << " " << k;
+      for (int e = 0; e < from.size(2 + k); ++e) {
+        EXPECT_EQ(to.materials(1 + k)[e], from.materials(2 + k)[e]);
+        EXPECT_EQ(to.quantities(1 + k)[e], from.quantities(2 + k)[e]);
+      }
+    }
+    EXPECT_EQ(to.materials(4)[0], 5);
+  }
+}
+
 TEST(MixtureGrid, TheUnstoredLastShareIsWhatTheOthersLeave) {
   // A voxel's last share is not stored: it must read back whole for a
   // single material, whatever the capacity, and as the rest of a mixture

@@ -47,11 +47,10 @@ void MixtureRecorder::record(const engine::VolumeBatch& batch, const engine::Mix
   // Spans cover disjoint voxels, so they are copied in parallel.
   tbb::parallel_for(std::size_t(0), batch.spans.size(), [&](std::size_t i) {
     const engine::VoxelSpan& span = batch.spans[i];
-    if (slab.firstLayer + span.layer != layer_) return;
-    for (std::int32_t x = span.x0; x < span.x1; ++x) {
-      const std::size_t v = slab.index(span.layer, span.row, x);
-      layerMixtures_.copy(std::size_t(span.row) * columns_ + x, grid, v);
-    }
+    if (slab.firstLayer + span.layer != layer_ || span.x1 <= span.x0) return;
+    // A span's voxels are consecutive in both grids.
+    layerMixtures_.copy(std::size_t(span.row) * columns_ + span.x0, grid, slab.index(span.layer, span.row, span.x0),
+                        std::size_t(span.x1 - span.x0));
   });
 }
 
