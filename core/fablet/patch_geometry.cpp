@@ -152,14 +152,19 @@ float PatchGeometry::lowerBound(const glm::vec3& p) const {
   return std::max(std::sqrt(boxDistanceSquared(p, nodes_[0].lo, nodes_[0].hi)), prismDistance(p));
 }
 
-void PatchGeometry::test(const glm::vec3& p, std::uint32_t patch, std::uint32_t micro, MicroHit& best,
-                         float limit) const {
+void PatchGeometry::testInline(const glm::vec3& p, std::uint32_t patch, std::uint32_t micro, MicroHit& best,
+                               float limit) const {
   const glm::vec4& plane = planes_[micro];
   // The plane is nearer than the triangle: if it cannot improve, neither can the triangle.
   if (std::abs(glm::dot(glm::vec3(plane), p) - plane.w) > limit) return;
   const Corners t = corners(micro);
   const NearestPoint h = NearestSurface::closestOnTriangle(p, t.a, t.b, t.c);
   if (best.improvedBy(h.distance, patch, micro)) best = {h.distance, patch, micro, h.point, h.weights};
+}
+
+void PatchGeometry::test(const glm::vec3& p, std::uint32_t patch, std::uint32_t micro, MicroHit& best,
+                         float limit) const {
+  testInline(p, patch, micro, best, limit);
 }
 
 void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolerance, MicroHit& best) const {
@@ -186,7 +191,7 @@ void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolera
       float bound = std::sqrt(limit);
       for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
         const float before = best.distance;
-        test(p, patch, i, best, bound);
+        testInline(p, patch, i, best, bound);
         if (best.distance != before) {
           limit = limitSquared(best.distance, tolerance);
           bound = std::sqrt(limit);

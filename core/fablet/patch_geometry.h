@@ -84,6 +84,10 @@ class PatchGeometry {
     float offset = 0, lo = 0, hi = 0, grow = 0;
   };
   float prismDistance(const glm::vec3& p) const;
+  // test(), inlined into search()'s leaves, which call it for every micro
+  // triangle they reach (out of line the call was a tenth of the test).
+  [[gnu::always_inline]] inline void testInline(const glm::vec3& p, std::uint32_t patch, std::uint32_t micro,
+                                                MicroHit& best, float limit) const;
   Corners corners(std::uint32_t micro) const {
     const auto& t = triangles_[micro];
     return {positions_[t[0]], positions_[t[1]], positions_[t[2]]};
