@@ -73,7 +73,6 @@ void DitherQuality::addSlab(const engine::MixtureGrid& mixtures, const SlabShape
   const std::size_t wx = (nx_ + kWindow - 1) / kWindow, wy = (ny_ + kWindow - 1) / kWindow;
   if (layer_.count.empty()) layer_.reset(wx * wy, channels_.count()), band_.reset(wx * wy, channels_.count());
   widenAll();
-  const int C = channels_.count();
   const std::size_t layerSize = std::size_t(nx_) * ny_;
   for (int z = 0; z < shape.nz; ++z) {
     const int band = (shape.firstLayer + z) / kWindow;
@@ -84,21 +83,57 @@ void DitherQuality::addSlab(const engine::MixtureGrid& mixtures, const SlabShape
     // Rows of windows in parallel: each touches only its own windows.
     tbb::parallel_for(std::size_t(0), wy, [&](std::size_t row) {
       for (int y = int(row) * kWindow; y < std::min(ny_, int(row + 1) * kWindow); ++y) {
-        const std::size_t first = z * layerSize + std::size_t(y) * nx_, end = first + nx_;
-        for (std::size_t v = mixtures.nextSolid(first, end); v < end; v = mixtures.nextSolid(v + 1, end)) {
-          const int n = mixtures.size(v);
-          const std::size_t w = row * wx + (v - first) / kWindow;
-          const engine::MaterialSlot* materials = mixtures.materials(v).data();
-          const engine::Shares shares = mixtures.quantities(v);
-          layer_.count[w] += 1;
-          for (int i = 0; i < n; ++i) layer_.target[w * C + channels_.channelOf(materials[i])] += shares.units(i);
-          // A slot outside the voxel's mixture still counts as achieved.
-          if (slots[v]) layer_.achieved[w * C + channels_.channelOf(slots[v])] += 1;
-        }
+        const std::size_t first = z * layerSize + std::size_t(y) * nx_;
+        addRow(mixtures, slots, first, first + nx_, row * wx);
       }
     });
     addLayerToBand();
     flush(layer_, error2d_, windows2d_);
+  }
+}
+
+void DitherQuality::addRow(const engine::MixtureGrid& mixtures, std::span<const std::uint8_t> slots,
+                           std::size_t first, std::size_t end, std::size_t window) {
+  const int C = layer_.channels;
+  for (std::size_t v = mixtures.nextSolid(first, end); v < end; v = mixtures.nextSolid(v, end)) {
+    const std::size_t w = window + (v - first) / kWindow;
+    const std::size_t stop = std::min(end, first + ((v - first) / kWindow + 1) * kWindow);
+    std::uint32_t* target = layer_.target.data() + w * C;
+    std::uint32_t* achieved = layer_.achieved.data() + w * C;
+    const std::span<const engine::MaterialSlot> materials = mixtures.materials(v);
+    // A run of the same mixture to the end of the window is summed in
+    // registers and added once. Voxel by voxel, each window's sums were
+    // chains of read-modify-writes through memory, every one waiting for
+    // the store before it (most of the report's time on the marble table).
+    std::size_t u = v;
+    if (materials.size() == 1 && slots[v] == materials[0]) {
+      // One material alone, dithered to itself: support, constant materials.
+      const engine::MaterialSlot m = materials[0];
+      while (u < stop && slots[u] == m && mixtures.holdsOnly(u, m)) ++u;
+      const auto k = static_cast<std::uint32_t>(u - v);
+      const int c = channels_.channelOf(m);
+      target[c] += k * kUnits;
+      achieved[c] += k;
+    } else if (materials.size() == 2) {
+      // Two materials, each voxel dithered to one of them; the second's
+      // share is what the first's leaves.
+      const engine::MaterialSlot a = materials[0], b = materials[1];
+      std::uint32_t unitsA = 0, hitsA = 0;
+      for (; u < stop && (slots[u] == a || slots[u] == b) && mixtures.holdsOnly(u, a, b); ++u)
+        unitsA += mixtures.quantities(u).units(0), hitsA += slots[u] == a;
+      const auto k = static_cast<std::uint32_t>(u - v);
+      target[channels_.channelOf(a)] += unitsA, target[channels_.channelOf(b)] += k * kUnits - unitsA;
+      achieved[channels_.channelOf(a)] += hitsA, achieved[channels_.channelOf(b)] += k - hitsA;
+    }
+    if (u == v) {
+      const engine::Shares shares = mixtures.quantities(v);
+      for (std::size_t i = 0; i < materials.size(); ++i) target[channels_.channelOf(materials[i])] += shares.units(i);
+      // A slot outside the voxel's mixture still counts as achieved.
+      if (slots[v]) achieved[channels_.channelOf(slots[v])] += 1;
+      u = v + 1;
+    }
+    layer_.count[w] += static_cast<std::uint32_t>(u - v);
+    v = u;
   }
 }
 

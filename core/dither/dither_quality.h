@@ -53,6 +53,10 @@ class DitherQuality {
   // Adds the windows' mean absolute errors per channel to sum/counted and
   // clears them.
   void flush(Windows& w, std::vector<double>& errorSum, std::vector<double>& windowsCounted);
+  // Adds the voxels of one row, [first, end), to the layer's windows from
+  // `window` on.
+  void addRow(const engine::MixtureGrid& mixtures, std::span<const std::uint8_t> slots, std::size_t first,
+              std::size_t end, std::size_t window);
   // Adds the layer's windows to the band's and to the print's totals.
   void addLayerToBand();
   void widenAll();

@@ -80,6 +80,15 @@ class MixtureGrid {
   std::size_t nextSolid(std::size_t v, std::size_t end) const {
     return v < end && count_[v] ? v : skipVoid(v, end);
   }
+  // Whether voxel v holds exactly these materials, in this order: scans
+  // over runs of the same mixture (support, a constant material, a
+  // grading of two) test this and sum the run at once.
+  bool holdsOnly(std::size_t v, MaterialSlot material) const {
+    return count_[v] == 1 && slots_[v * capacity_] == material;
+  }
+  bool holdsOnly(std::size_t v, MaterialSlot first, MaterialSlot second) const {
+    return count_[v] == 2 && slots_[v * capacity_] == first && slots_[v * capacity_ + 1] == second;
+  }
   std::span<const MaterialSlot> materials(std::size_t v) const {
     return {slots_.data() + v * capacity_, count_[v]};
   }
