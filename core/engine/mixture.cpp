@@ -33,30 +33,39 @@ void MixtureGrid::releaseFrom(std::size_t first) {
 
 void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities) {
   MaterialSlot* slots = slots_.data() + v * capacity_;
-  std::uint16_t units[kMaxMaterialsPerVoxel];
+  // A local: the byte stores into `slots` could alias the member.
+  const int capacity = capacity_;
   float q[kMaxMaterialsPerVoxel];
   int n = 0, largest = 0;
-  float total = 0;
-  for (std::size_t i = 0; i < materials.size() && n < capacity_; ++i) {
+  float total = 0, most = 0;
+  for (std::size_t i = 0; i < materials.size() && n < capacity; ++i) {
     if (!(quantities[i] > 0) || materials[i] == 0) continue;
     slots[n] = materials[i];
     q[n] = quantities[i];
     total += quantities[i];
-    if (q[n] > q[largest]) largest = n;
+    // The largest so far in a register: re-read from q just after its
+    // store, it stalled on store forwarding.
+    largest = q[n] > most ? n : largest;
+    most = q[n] > most ? q[n] : most;
     ++n;
   }
+  // Every share but the largest, in list order, takes its nearest unit
+  // within what is left; the largest takes the rest. Computed for every
+  // entry with selects: in a grading either material may be the larger,
+  // and a branch on which one was mispredicted about every other voxel.
+  // The last share is what the others leave, so it is not stored.
+  std::uint16_t* stored = units_.data() + v * this->stored();
   std::uint32_t left = Shares::kUnits;
   for (int i = 0; i < n; ++i) {
-    if (i == largest) continue;
-    // (An infinite total makes the share NaN, which takes nothing.)
+    // (An infinite total makes the share NaN, which max() takes to 0.)
     const float share = q[i] / total;
-    const auto u = share > 0 ? static_cast<std::uint32_t>(std::min(share, 1.0f) * float(Shares::kUnits) + 0.5f) : 0u;
-    units[i] = static_cast<std::uint16_t>(std::min(u, left));
-    left -= units[i];
+    const float clamped = std::min(std::max(0.0f, share), 1.0f);
+    const auto rounded = static_cast<std::uint32_t>(clamped * float(Shares::kUnits) + 0.5f);
+    const std::uint32_t u = std::min(rounded & -std::uint32_t(i != largest), left);
+    left -= u;
+    if (i + 1 < n) stored[i] = static_cast<std::uint16_t>(u);
   }
-  if (n > 0) units[largest] = static_cast<std::uint16_t>(left);
-  // The last share is what the others leave, so it is not stored.
-  std::copy(units, units + std::max(n - 1, 0), units_.data() + v * stored());
+  if (largest + 1 < n) stored[largest] = static_cast<std::uint16_t>(left);
   count_[v] = static_cast<std::uint8_t>(n);
 }
 
