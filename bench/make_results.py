@@ -72,7 +72,8 @@ if first:
     by = {}
     for r in first["runs"]:
         by.setdefault((r["benchmark"], r["height_in"], r.get("fablets", "compiled")), []).append(r)
-    lines += ["", "Time to the first slice, rendering slice 1 alone (bench/render/run_first_slices.sh; "
+    lines += ["", "Time to the first slice, the thesis's startup time: from the start of the job, before the world "
+              "is read, to the first slice written. Rendering slice 1 alone (bench/render/run_first_slices.sh; "
               "target 1 s at 12 inches). Fablets *compiled*: in memory, as the first render of an edited "
               "fablet; *cached*: found in the fablet cache, as a repeated `openfab render`:", "",
               "| workload | size | fablets | runs | first slice, median | fastest | slowest | peak RSS |",

@@ -91,10 +91,12 @@ void runRender(const RenderArgs& args) {
   if (!(args.budgetMb > 0) || args.budgetMb > 1 << 24)
     throw InputError("--memory-budget", "expected a size in MB between 1 and 16777216");
   if (args.threads < 0) throw InputError("--threads", "must be 0 (all cores) or more");
+  const auto started = std::chrono::steady_clock::now();
   const world::FabWorld world = world::loadFabWorld(args.world);
   if (!args.quiet) warnAboutShapes(world);
 
   engine::RenderOptions options;
+  options.startedAt = started;
   options.memoryBudgetBytes = static_cast<std::size_t>(args.budgetMb * 1024 * 1024);
   options.layers = parseSlices(args.slices);
   options.dither = args.dither;

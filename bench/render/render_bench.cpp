@@ -110,6 +110,8 @@ int run(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   using namespace openfab;
+  // Times count from here, before the world is read, as `openfab render`'s do.
+  const auto started = std::chrono::steady_clock::now();
   world::FabWorld w;
   if (!worldFile.empty()) {
     w = world::loadFabWorld(worldFile);
@@ -123,6 +125,7 @@ int run(int argc, char** argv) {
   w.validate();
 
   engine::RenderOptions options;
+  options.startedAt = started;
   options.threads = threads;
   options.jobName = "armadillo";
   options.dither = dither;  // empty: the world's own

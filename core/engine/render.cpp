@@ -212,12 +212,13 @@ class PrintSession::Impl {
       processSlab(working);
       const int height = slab_.layers;  // fewer than planned where the room went to a band
       if (cancel_) cancel_->throwIfCancelled();
-      if (done == 0) stats.firstSliceSeconds = seconds(start);
 
       std::vector<output::Slice> slices(height);
       for (int z = 0; z < height; ++z)
         slices[z] = {layer + z, std::span<const std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels)};
       sink.consume(slices);
+      // Delivered: the first slab is one layer (plan_.firstSlabLayers).
+      if (done == 0) stats.firstSliceSeconds = seconds(start);
       // The report reads the slab after the slices went out: it is not
       // needed to print them. Support filled only void voxels, which it
       // skips, so it sees the dithered materials.
@@ -555,7 +556,8 @@ output::RenderStats render(const world::FabWorld& world, const RenderOptions& op
                            MemoryLedger* ledger) {
   PrintSession session(world, options, ledger);
   // A whole render's times count its placement.
-  return session.impl_->render(options.layers, sink, options.cancel, session.impl_->opened());
+  return session.impl_->render(options.layers, sink, options.cancel,
+                               options.startedAt.value_or(session.impl_->opened()));
 }
 
 }  // namespace openfab::engine

@@ -13,6 +13,7 @@
 //
 // Slab height follows from the memory budget; memory does not grow with the
 // print's height.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -48,6 +49,11 @@ struct RenderOptions {
   // preview, which shows no report, skips its cost.
   bool qualityReport = true;
   std::string jobName = "slice";
+  // When the job began, before its world was read: render()'s times count
+  // from it, so the time to the first slice is the thesis's startup time,
+  // from the command to the first slice delivered to the sink. Unset: from
+  // when the print was opened (placement counts, reading the world not).
+  std::optional<std::chrono::steady_clock::time_point> startedAt;
 };
 
 // The print's extent on the voxel lattice: x/y window over all objects and
