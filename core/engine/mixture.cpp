@@ -31,6 +31,15 @@ void MixtureGrid::releaseFrom(std::size_t first) {
   release(units_, stored());
 }
 
+namespace {
+// A share in [0, 1] to its nearest whole unit; an infinite total makes
+// the share NaN, which takes nothing (max() takes it to 0).
+std::uint32_t roundedUnits(float share) {
+  const float clamped = std::min(std::max(0.0f, share), 1.0f);
+  return static_cast<std::uint32_t>(clamped * float(Shares::kUnits) + 0.5f);
+}
+}  // namespace
+
 void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities) {
   MaterialSlot* slots = slots_.data() + v * capacity_;
   // A local: the byte stores into `slots` could alias the member.
@@ -50,23 +59,28 @@ void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, st
     ++n;
   }
   // Every share but the largest, in list order, takes its nearest unit
-  // within what is left; the largest takes the rest. Computed for every
-  // entry with selects: in a grading either material may be the larger,
-  // and a branch on which one was mispredicted about every other voxel.
-  // The last share is what the others leave, so it is not stored.
+  // within what is left; the largest takes the rest. The last share is
+  // what the others leave, so it is not stored.
   std::uint16_t* stored = units_.data() + v * this->stored();
+  count_[v] = static_cast<std::uint8_t>(n);
+  if (n < 2) return;  // one material: the whole voxel, nothing stored
+  if (n == 2) {
+    // The usual grading: one division, and no branch on which of the two
+    // is larger (either may be, and that branch mispredicted about every
+    // other voxel). What the loop below gives for n = 2.
+    const int other = 1 - largest;
+    const std::uint32_t u = std::min(roundedUnits(q[other] / total), Shares::kUnits);
+    stored[0] = static_cast<std::uint16_t>(other == 0 ? u : Shares::kUnits - u);
+    return;
+  }
   std::uint32_t left = Shares::kUnits;
   for (int i = 0; i < n; ++i) {
-    // (An infinite total makes the share NaN, which max() takes to 0.)
-    const float share = q[i] / total;
-    const float clamped = std::min(std::max(0.0f, share), 1.0f);
-    const auto rounded = static_cast<std::uint32_t>(clamped * float(Shares::kUnits) + 0.5f);
-    const std::uint32_t u = std::min(rounded & -std::uint32_t(i != largest), left);
+    if (i == largest) continue;
+    const std::uint32_t u = std::min(roundedUnits(q[i] / total), left);
     left -= u;
     if (i + 1 < n) stored[i] = static_cast<std::uint16_t>(u);
   }
   if (largest + 1 < n) stored[largest] = static_cast<std::uint16_t>(left);
-  count_[v] = static_cast<std::uint8_t>(n);
 }
 
 std::size_t MixtureGrid::skipVoid(std::size_t v, std::size_t end) const {
