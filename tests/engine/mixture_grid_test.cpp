@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <span>
 
 #include "core/engine/mixture.h"
@@ -42,6 +43,27 @@ TEST(MixtureGrid, SharesAreRoundedToHalfAStepAndSumToExactlyOne) {
       sum += g.quantities(v)[e];
     }
     EXPECT_EQ(sum, 1.0f) << v;
+  }
+}
+
+TEST(MixtureGrid, TwoMaterialsSplitByTheSmallerShare) {
+  // Two materials take one rounded share, the smaller one's; the larger
+  // (the first on a tie) takes the rest, in either order. An infinite
+  // amount takes the whole voxel, and a NaN share (infinite over
+  // infinite) takes nothing.
+  const float inf = std::numeric_limits<float>::infinity();
+  const struct {
+    float a, b;
+    std::uint32_t unitsA;
+  } cases[] = {{3, 1, 24576}, {1, 3, 8192}, {1, 1, 16384}, {1, 32767, 1}, {inf, 1, 32768}, {inf, inf, 32768}};
+  MixtureGrid g(1, 2);
+  const MaterialSlot slots[] = {4, 9};
+  for (const auto& c : cases) {
+    const float amounts[] = {c.a, c.b};
+    g.set(0, slots, amounts);
+    ASSERT_EQ(g.size(0), 2) << c.a << " " << c.b;
+    EXPECT_EQ(g.quantities(0).units(0), c.unitsA) << c.a << " " << c.b;
+    EXPECT_EQ(g.quantities(0).units(1), Shares::kUnits - c.unitsA) << c.a << " " << c.b;
   }
 }
 
