@@ -101,10 +101,11 @@ void LayerDiffuser::scan(int y0, int y1) {
   }
   for (int y = y0; y < y1; ++y) {
     if (kVolume) upSent_[y % 3] = false;
+    std::uint8_t* row = out_ + std::size_t(y) * nx_;
     if ((y + layer_) & 1)
-      scanRow<kVolume, -1, kDense>(y, debt);
+      scanRow<kVolume, -1, kDense>(y, debt, row);
     else
-      scanRow<kVolume, 1, kDense>(y, debt);
+      scanRow<kVolume, 1, kDense>(y, debt, row);
     // Every cell of the row was visited, hence cleared: the buffers of
     // this row serve the row after next.
     std::swap(cur_, next_);
@@ -114,8 +115,7 @@ void LayerDiffuser::scan(int y0, int y1) {
 }
 
 template <bool kVolume, int kDir, int kDense>
-void LayerDiffuser::scanRow(int y, float* debt) {
-  std::uint8_t* row = out_ + std::size_t(y) * nx_;
+void LayerDiffuser::scanRow(int y, float* debt, std::uint8_t* __restrict row) {
   const std::size_t first = base_ + std::size_t(y) * nx_;
   const int end = kDir > 0 ? nx_ : -1;
   for (int x = kDir > 0 ? 0 : nx_ - 1; x != end;) {

@@ -60,8 +60,10 @@ class LayerDiffuser {
   void scanChannels(int y0, int y1);
   template <bool kVolume, int kDense>
   void scan(int y0, int y1);
+  // `row`: the row's output slots. Restrict: a byte store may alias
+  // anything, and without it every member was reloaded after each voxel's.
   template <bool kVolume, int kDir, int kDense>
-  void scanRow(int y, float* debt);
+  void scanRow(int y, float* debt, std::uint8_t* __restrict row);
   // Dense: the void voxels [lo, hi) of row y at once.
   template <bool kVolume, int kDir, int kDense>
   void skipVoid(int y, int lo, int hi, float* debt);
