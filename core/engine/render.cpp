@@ -217,7 +217,8 @@ class PrintSession::Impl {
       for (int z = 0; z < height; ++z)
         slices[z] = {layer + z, std::span<const std::uint8_t>(slots_.data() + z * layerVoxels, layerVoxels)};
       sink.consume(slices);
-      // Delivered: the first slab is one layer (plan_.firstSlabLayers).
+      // The first slice is delivered with the first slab's files: one layer
+      // (plan_.firstSlabLayers), unless the ditherer needs several at once.
       if (done == 0) stats.firstSliceSeconds = seconds(start);
       // The report reads the slab after the slices went out: it is not
       // needed to print them. Support filled only void voxels, which it
