@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/openfl/fablet_cache.h"
+#include "core/world/world_file.h"
 
 namespace openfab::cli {
 namespace {
@@ -24,11 +25,13 @@ const CancelToken& interruptToken() {
   return gInterrupt;
 }
 
-fablet::RuntimeOptions fabletRuntimeOptions(const std::string& device) {
+std::shared_ptr<fablet::FabletRuntime> fabletRuntimeFor(const std::filesystem::path& world, const std::string& device) {
   fablet::RuntimeOptions options;
   options.device = device;
   options.cacheRoot = openfl::defaultCacheRoot();
-  return options;
+  auto runtime = std::make_shared<fablet::FabletRuntime>(std::move(options));
+  if (world::bindsFablets(world)) runtime->openDeviceAhead();
+  return runtime;
 }
 
 void warnAboutShapes(const world::FabWorld& world) {

@@ -42,6 +42,7 @@ void runExport(const ExportArgs& args) {
   if (args.threads < 0) throw InputError("--threads", "must be 0 (all cores) or more");
 
   const exporter::PrinterProfile profile = exporter::loadPrinterProfile(args.printer);
+  const auto runtime = fabletRuntimeFor(args.world, args.device);
   const world::FabWorld world = world::loadFabWorld(args.world);
   if (!args.quiet) warnAboutShapes(world);
 
@@ -49,7 +50,7 @@ void runExport(const ExportArgs& args) {
   render.memoryBudgetBytes = static_cast<std::size_t>(args.budgetMb * 1024 * 1024);
   render.dither = args.dither;
   render.threads = args.threads;
-  render.stages = std::make_shared<fablet::FabletRuntime>(fabletRuntimeOptions(args.device))->stageFactory();
+  render.stages = runtime->stageFactory();
   render.cancel = &interruptToken();
   render.jobName = std::filesystem::path(args.world).stem().string();
 

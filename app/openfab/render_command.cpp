@@ -92,6 +92,7 @@ void runRender(const RenderArgs& args) {
     throw InputError("--memory-budget", "expected a size in MB between 1 and 16777216");
   if (args.threads < 0) throw InputError("--threads", "must be 0 (all cores) or more");
   const auto started = std::chrono::steady_clock::now();
+  const auto runtime = fabletRuntimeFor(args.world, args.device);
   const world::FabWorld world = world::loadFabWorld(args.world);
   if (!args.quiet) warnAboutShapes(world);
 
@@ -102,7 +103,7 @@ void runRender(const RenderArgs& args) {
   options.dither = args.dither;
   if (args.noSupport) options.support = false;
   options.threads = args.threads;
-  options.stages = std::make_shared<fablet::FabletRuntime>(fabletRuntimeOptions(args.device))->stageFactory();
+  options.stages = runtime->stageFactory();
   options.cancel = &interruptToken();
   options.jobName = std::filesystem::path(args.world).stem().string();
   ProgressPrinter printer;

@@ -112,6 +112,14 @@ int run(int argc, char** argv) {
   using namespace openfab;
   // Times count from here, before the world is read, as `openfab render`'s do.
   const auto started = std::chrono::steady_clock::now();
+  // By default the fablet is compiled in memory, so compile time is part
+  // of the measured start-up (and of the time to the first slice); with a
+  // cache that holds it, a run starts as a repeated `openfab render` does,
+  // and as there the device opens while the world loads.
+  fablet::RuntimeOptions runtime;
+  runtime.cacheRoot = fabletCache;
+  const auto fablets = std::make_shared<fablet::FabletRuntime>(runtime);
+  if (worldFile.empty() ? !fablet.empty() : world::bindsFablets(worldFile)) fablets->openDeviceAhead();
   world::FabWorld w;
   if (!worldFile.empty()) {
     w = world::loadFabWorld(worldFile);
@@ -129,12 +137,7 @@ int run(int argc, char** argv) {
   options.threads = threads;
   options.jobName = "armadillo";
   options.dither = dither;  // empty: the world's own
-  // By default the fablet is compiled in memory, so compile time is part
-  // of the measured start-up (and of the time to the first slice); with a
-  // cache that holds it, a run starts as a repeated `openfab render` does.
-  fablet::RuntimeOptions runtime;
-  runtime.cacheRoot = fabletCache;
-  options.stages = std::make_shared<fablet::FabletRuntime>(runtime)->stageFactory();
+  options.stages = fablets->stageFactory();
   if (slices1.first > 0) options.layers = std::pair{slices1.first - 1, slices1.second - 1};
   int slices = 0;
   options.progress = [&](const engine::Progress& p) { slices = p.layersTotal; };

@@ -40,8 +40,15 @@ engine::StageFactory FabletRuntime::stageFactory(FabletOverrides overrides) {
 
 std::shared_ptr<gpu::Device> FabletRuntime::device() {
   std::lock_guard lock(mutex_);
+  if (!device_ && opening_.valid()) device_ = opening_.get();
   if (!device_) device_ = std::make_shared<gpu::Device>(options_.device);
   return device_;
+}
+
+void FabletRuntime::openDeviceAhead() {
+  std::lock_guard lock(mutex_);
+  if (device_ || opening_.valid()) return;
+  opening_ = std::async(std::launch::async, [selector = options_.device] { return std::make_shared<gpu::Device>(selector); });
 }
 
 std::shared_ptr<const openfl::CompiledFablet> FabletRuntime::compiled(const std::filesystem::path& path,

@@ -11,6 +11,7 @@
 // Studio render with; objects without a fablet get the standard stages
 // (constant materials, property-field grading).
 #include <filesystem>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -44,6 +45,12 @@ class FabletRuntime : public std::enable_shared_from_this<FabletRuntime> {
   // The device fablets run on, opened on first use. Throws GpuError when
   // there is no usable Vulkan device.
   std::shared_ptr<gpu::Device> device();
+  // Starts opening the device on another thread, for a caller that knows
+  // fablets will run (world::bindsFablets) and has the world's meshes to
+  // read meanwhile: a Vulkan instance loads every installed driver (75 ms
+  // of the 12-inch amber's first slice on lavapipe's machines). device()
+  // waits for it and throws what opening it threw.
+  void openDeviceAhead();
 
   std::unique_ptr<engine::VolumeStage> makeStage(const world::FabWorld& world, const world::Object& object,
                                                  const FabletOverrides& overrides);
@@ -55,6 +62,7 @@ class FabletRuntime : public std::enable_shared_from_this<FabletRuntime> {
   RuntimeOptions options_;
   std::mutex mutex_;
   std::shared_ptr<gpu::Device> device_;
+  std::future<std::shared_ptr<gpu::Device>> opening_;  // openDeviceAhead's, until device() takes it
   std::map<std::string, std::shared_ptr<const openfl::CompiledFablet>> bySource_;  // in-memory compile cache
 };
 

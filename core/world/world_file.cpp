@@ -276,6 +276,15 @@ FabWorld loadFabWorld(const std::filesystem::path& path) {
   return parseFabWorld(ss.str(), path);
 }
 
+bool bindsFablets(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!doc.is_object() || !doc.contains("objects") || !doc.at("objects").is_array()) return false;
+  const nlohmann::json& objects = doc.at("objects");
+  return std::any_of(objects.begin(), objects.end(),
+                     [](const nlohmann::json& o) { return o.is_object() && o.contains("fablet"); });
+}
+
 nlohmann::json toJson(const FabWorld& world, const std::filesystem::path& relativeTo) {
   auto rel = [&](const std::filesystem::path& p) {
     auto r = p.lexically_relative(relativeTo);

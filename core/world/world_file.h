@@ -18,6 +18,12 @@ FabWorld loadFabWorld(const std::filesystem::path& path);
 // resolve relative paths.
 FabWorld parseFabWorld(const std::string& text, const std::filesystem::path& path);
 
+// Whether any object of the .fab file binds a fablet, from its JSON alone,
+// without loading meshes: a caller can open the compute device while the
+// meshes load. False when the file cannot be read or parsed (loading it
+// then says why).
+bool bindsFablets(const std::filesystem::path& path);
+
 // The world as .fab JSON (transforms written as matrices, paths relative to
 // `relativeTo` when possible).
 nlohmann::json toJson(const FabWorld& world, const std::filesystem::path& relativeTo);

@@ -128,6 +128,26 @@ TEST(FabletStage, BindingErrorsNameTheObjectAndTheUniform) {
   EXPECT_NE(errorOf(marbleWorld(unknown)).find("uniform 'sclae'"), std::string::npos);
 }
 
+TEST(FabletStage, ADeviceOpenedAheadServesTheStagesOrSaysWhyNot) {
+  auto rt = runtime();
+  rt->openDeviceAhead();
+  const world::FabWorld w = marbleWorld(kMarble);
+  EXPECT_NE(rt->makeStage(w, w.objects[0], {}), nullptr);
+  EXPECT_EQ(rt->device(), rt->device());
+  // Opening it failed on the other thread: the error comes with the first
+  // stage that needs it.
+  RuntimeOptions options;
+  options.device = "no such device";
+  auto wrong = std::make_shared<FabletRuntime>(options);
+  wrong->openDeviceAhead();
+  try {
+    wrong->makeStage(w, w.objects[0], {});
+    FAIL() << "opened a device that does not exist";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "--device") << e.what();
+  }
+}
+
 TEST(FabletStage, CompileErrorsNameTheFabletFileAndLine) {
   const auto path = test::writeFablet("broken.ofl", "fablet Broken {\n  @Volume(@varying { VolumeAttributes attr }) {\n    return nope;\n  }\n}\n");
   world::FabWorld w = marbleWorld({});

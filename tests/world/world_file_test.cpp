@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include "core/common/error.h"
 
@@ -30,6 +34,27 @@ TEST(WorldFile, EverySampleLoads) {
     ++samples;
   }
   EXPECT_GE(samples, 18);
+}
+
+TEST(WorldFile, BindsFabletsAsTheLoadedWorldDoes) {
+  int withFablets = 0, without = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSamples)) {
+    if (entry.path().extension() != ".fab") continue;
+    SCOPED_TRACE(entry.path().string());
+    const world::FabWorld w = world::loadFabWorld(entry.path());
+    const bool binds = std::any_of(w.objects.begin(), w.objects.end(), [](const auto& o) { return o.fablet.has_value(); });
+    EXPECT_EQ(world::bindsFablets(entry.path()), binds);
+    (binds ? withFablets : without) += 1;
+  }
+  EXPECT_GT(withFablets, 0);
+  EXPECT_GT(without, 0);
+  // What cannot be read says no; loading it says why.
+  const auto dir = std::filesystem::temp_directory_path() / ("openfab-binds-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "cut.fab") << R"({"objects": [{"fablet": {"file": "a.ofl"})";
+  EXPECT_FALSE(world::bindsFablets(dir / "cut.fab"));
+  EXPECT_FALSE(world::bindsFablets(dir / "missing.fab"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(WorldFile, SyntaxErrorNamesLineAndColumn) {
