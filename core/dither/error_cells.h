@@ -33,28 +33,9 @@ class ErrorCells {
   void widen(int channels);
   std::size_t heldBytes() const { return values_.capacity() * sizeof(float) + masks_.capacity() * sizeof(ChannelMask); }
 
-  // Dense cells of C channels: e[c] += value (read, or drain: and clear);
-  // value += w * values[c]; value = w * values[c].
-  template <int C>
-  void readDense(std::size_t cell, float* e) const {
-    const float* v = &values_[cell * C];
-    for (int c = 0; c < C; ++c) e[c] += v[c];
-  }
-  template <int C>
-  void drainDense(std::size_t cell, float* e) {
-    float* v = &values_[cell * C];
-    for (int c = 0; c < C; ++c) e[c] += v[c], v[c] = 0;
-  }
-  template <int C>
-  void addDense(std::size_t cell, const float* values, float w) {
-    float* v = &values_[cell * C];
-    for (int c = 0; c < C; ++c) v[c] += w * values[c];
-  }
-  template <int C>
-  void assignDense(std::size_t cell, const float* values, float w) {
-    float* v = &values_[cell * C];
-    for (int c = 0; c < C; ++c) v[c] = w * values[c];
-  }
+  // Dense cells: channel c of cell k at data()[k * channels + c].
+  float* data() { return values_.data(); }
+  const float* data() const { return values_.data(); }
 
   // Sparse cells: e[c] += value of c, for the channels in the cell's mask,
   // and clears the cell. Returns the mask.

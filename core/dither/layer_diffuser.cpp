@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 
 namespace openfab::dither {
 namespace {
@@ -37,7 +38,10 @@ LayerDiffuser::LayerDiffuser(const engine::MixtureGrid& mixtures, const Material
     float total = 0;
     for (int t = 0; t < 4; ++t)
       if (solid >> t & 1) total += kLayerTaps[t].weight;
-    for (int t = 0; t < 4; ++t) layerWeight_[solid][t] = total > 0 ? share * kLayerTaps[t].weight / total : 0.f;
+    // Zero for a void tap: a dense voxel sends to all four without a
+    // branch (what it sends a void cell is zero, and never read).
+    for (int t = 0; t < 4; ++t)
+      layerWeight_[solid][t] = (solid >> t & 1) ? share * kLayerTaps[t].weight / total : 0.f;
   }
   // Up-taps: a voxel's error times upScale_ is what each of its 3x3
   // cells above gets per unit of binomial weight (the rows' gather,
@@ -53,8 +57,13 @@ LayerDiffuser::LayerDiffuser(const engine::MixtureGrid& mixtures, const Material
       }
   }
   const int C = channels.count();
-  cur_.reset(nx, C);
-  next_.reset(nx, C);
+  cur_.reset(nx + 2, C);
+  next_.reset(nx + 2, C);
+  if (ErrorCells::isDense(C)) {
+    shares_.resize(std::size_t(nx) * C);
+    own_.resize(nx);
+    taps_.resize(nx);
+  }
   if (plane) {
     for (ErrorCells& row : up_) row.reset(nx + 2, C);
     for (ErrorCells& row : across_) row.reset(nx, C);
@@ -116,45 +125,184 @@ void LayerDiffuser::scan(int y0, int y1) {
 
 template <bool kVolume, int kDir, int kDense>
 void LayerDiffuser::scanRow(int y, float* debt, std::uint8_t* __restrict row) {
-  const std::size_t first = base_ + std::size_t(y) * nx_;
-  const int end = kDir > 0 ? nx_ : -1;
-  for (int x = kDir > 0 ? 0 : nx_ - 1; x != end;) {
-    if (kDense == 0 || mix_.size(first + x) > 0) {
-      row[x] = visit<kVolume, kDir, kDense>(x, y, debt);
-      x += kDir;
-      continue;
+  const int start = kDir > 0 ? 0 : nx_ - 1, end = kDir > 0 ? nx_ : -1;
+  if constexpr (kDense == 0) {
+    for (int x = start; x != end; x += kDir) row[x] = visit<kVolume, kDir>(x, y, debt);
+  } else {
+    gatherRow<kDir, kDense>(y);
+    // Runs of solid voxels, and of void (whole rows and spans outside
+    // objects), which only skipVoid sees.
+    const std::uint8_t* own = own_.data();
+    for (int x = start; x != end;) {
+      const bool solid = own[x] != 0;
+      int stop = x;
+      while (stop != end && (own[stop] != 0) == solid) stop += kDir;
+      const int lo = kDir > 0 ? x : stop + 1, hi = kDir > 0 ? stop : x + 1;
+      if (solid) {
+        scanSolid<kVolume, kDir, kDense>(y, lo, hi, debt, row);
+      } else {
+        std::fill(row + lo, row + hi, std::uint8_t(0));
+        skipVoid<kVolume, kDir, kDense>(y, lo, hi, debt);
+      }
+      x = stop;
     }
-    // A run of void (a dense print: whole rows and spans outside objects).
-    int stop = x;
-    if constexpr (kDir > 0)
-      stop = int(mix_.nextSolid(first + x, first + nx_) - first);
-    else
-      while (stop != end && mix_.size(first + stop) == 0) --stop;
-    const int lo = kDir > 0 ? x : stop + 1, hi = kDir > 0 ? stop : x + 1;
-    std::fill(row + lo, row + hi, std::uint8_t(0));
-    skipVoid<kVolume, kDir, kDense>(y, lo, hi, debt);
-    x = stop;
   }
 }
 
-template <bool kVolume, int kDir, int kDense>
+template <int kDir, int C>
+void LayerDiffuser::gatherRow(int y) {
+  const std::size_t first = base_ + std::size_t(y) * nx_, last = first + nx_;
+  // Restrict: byte stores may alias anything, the grid's members included.
+  float* __restrict shares = shares_.data();
+  std::uint8_t* __restrict own = own_.data();
+  std::uint8_t* __restrict taps = taps_.data();
+  // The taps inside the row eight voxels at a time (a byte per voxel of
+  // each solid neighbour's bit), the row's ends by tapsOf.
+  const std::uint8_t* size = mix_.sizes() + first;
+  const std::uint8_t* below = y + 1 < ny_ ? size + nx_ : nullptr;
+  auto solid8 = [](const std::uint8_t* sizes) {
+    std::uint64_t w;
+    std::memcpy(&w, sizes, sizeof w);
+    // Bit 7 of each byte: its low bits are nonzero, or its bit 7 is.
+    constexpr std::uint64_t kLow = 0x7f7f7f7f7f7f7f7full;
+    return ((((w & kLow) + kLow) | w) >> 7) & 0x0101010101010101ull;
+  };
+  int x = 1;
+  for (; x + 8 < nx_; x += 8) {
+    std::uint64_t t = solid8(size + x + kDir);
+    if (below) t |= solid8(below + x - kDir) << 1 | solid8(below + x) << 2 | solid8(below + x + kDir) << 3;
+    std::memcpy(taps + x, &t, sizeof t);
+  }
+  for (; x + 1 < nx_; ++x) taps[x] = static_cast<std::uint8_t>(tapsOf<kDir>(x, y));
+  taps[0] = static_cast<std::uint8_t>(tapsOf<kDir>(0, y));
+  taps[nx_ - 1] = static_cast<std::uint8_t>(tapsOf<kDir>(nx_ - 1, y));
+  std::fill_n(own, nx_, std::uint8_t(0));
+  for (std::size_t v = mix_.nextSolid(first, last); v < last; v = mix_.nextSolid(v + 1, last)) {
+    const int x = int(v - first);
+    const int n = size[x];  // at most C: each of its materials has a channel
+    const engine::MaterialSlot* materials = mix_.materials(v).data();
+    const engine::Shares quantities = mix_.quantities(v);
+    float* q = shares + std::size_t(x) * C;
+    unsigned mask = 0;
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) q[c] = 0.f;
+#pragma GCC unroll 4
+    for (int i = 0; i < C; ++i)
+      if (i < n) {
+        const int c = channels_.channelOf(materials[i]);
+        mask |= 1u << c;
+        q[c] = quantities[i];
+      }
+    own[x] = static_cast<std::uint8_t>(mask);
+  }
+}
+
+template <bool kVolume, int kDir, int C>
+void LayerDiffuser::scanSolid(int y, int lo, int hi, float* runDebt, std::uint8_t* __restrict row) {
+  // Everything the loop reads besides the cells, in locals: through the
+  // members, each store into a cell would make the compiler reload them.
+  float* __restrict cur = cur_.data() + C;  // cell x at x * C: one cell of padding either side
+  float* __restrict next = next_.data() + C;
+  const float* __restrict shares = shares_.data();
+  const std::uint8_t* __restrict own = own_.data();
+  const std::uint8_t* __restrict taps = taps_.data();
+  const float* __restrict plane = kVolume ? plane_->cells.data() + std::size_t(y) * nx_ * C : nullptr;
+  float* __restrict up = kVolume ? up_[y % 3].data() + C : nullptr;  // padded like cur
+  engine::MaterialSlot slotOf[C];
+  for (int c = 0; c < C; ++c) slotOf[c] = channels_.slotOf(c);
+  const int ys = (y > 0) | (y + 1 < ny_) << 1;
+  // What the voxel behind sends ahead, in registers rather than added
+  // into cur and read back by the next voxel. The voxel before a run (void
+  // or outside the row) sends nothing.
+  float ahead[C] = {};
+  // The debt too: through the pointer it stays in memory.
+  float debt[C];
+  std::copy_n(runDebt, C, debt);
+  for (int x = kDir > 0 ? lo : hi - 1; x != (kDir > 0 ? hi : lo - 1); x += kDir) {
+    // Every index into the locals is a constant, so they stay in
+    // registers (a store by a computed index and a wider load after it
+    // stall on store forwarding).
+    float e[C];
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) {
+      e[c] = cur[x * C + c] + ahead[c];
+      cur[x * C + c] = 0;
+    }
+    if constexpr (kVolume) {  // rewritten once this layer's rows around it are done
+#pragma GCC unroll 4
+      for (int c = 0; c < C; ++c) e[c] += plane[x * C + c];
+    }
+    // A voxel only holds error of its own materials: the rest goes to the
+    // debt, and it takes the debt of its own materials. It takes, among
+    // its own materials, the one with the largest corrected quantity; ties
+    // go to the lower slot, whatever order the volume stage listed the
+    // materials in. The choice is as good as random (it is the dither), so
+    // it is made with selects rather than branches.
+    const unsigned mask = own[x];
+    const float* q = shares + std::size_t(x) * C;
+    float bestValue = 0;
+    int best = -1;
+    engine::MaterialSlot bestSlot = 0;
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) {
+      const bool mine = mask >> c & 1;
+      debt[c] += mine ? 0.f : e[c];
+      e[c] = mine ? (e[c] + debt[c]) + q[c] : 0.f;
+      debt[c] = mine ? 0.f : debt[c];
+      // Bitwise: with || the compiler branched on each term.
+      const bool better = mine & ((best < 0) | (e[c] > bestValue) | ((e[c] == bestValue) & (slotOf[c] < bestSlot)));
+      best = better ? c : best;
+      bestValue = better ? e[c] : bestValue;
+      bestSlot = better ? slotOf[c] : bestSlot;
+    }
+    row[x] = bestSlot;
+    float sent[C];
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) sent[c] = c == best ? e[c] - 1 : e[c];
+    // Floyd-Steinberg taps, in the order a voxel-by-voxel send adds them to
+    // each cell: ahead, then behind, below and ahead on the next row.
+    const int t = taps[x];
+    const float* w = layerWeight_[t];
+#pragma GCC unroll 4
+    for (int c = 0; c < C; ++c) {
+      ahead[c] = w[0] * sent[c];
+      next[(x - kDir) * C + c] += w[1] * sent[c];
+      next[x * C + c] += w[2] * sent[c];
+      next[(x + kDir) * C + c] += w[3] * sent[c];
+    }
+    if constexpr (kVolume) {
+      // Up: the voxel's share for the next layer waits in its row's
+      // buffer until sendUp() gathers the rows into the plane.
+      const int xs = (x > 0) | (x + 1 < nx_) << 1;
+      const float scale = upScale_[t != 0][xs][ys];
+  #pragma GCC unroll 4
+      for (int c = 0; c < C; ++c) up[x * C + c] = scale * sent[c];
+    } else if (t == 0) {
+  #pragma GCC unroll 4
+      for (int c = 0; c < C; ++c) debt[c] += sent[c];  // no neighbour can take it
+    }
+  }
+  std::copy_n(debt, C, runDebt);
+  if (kVolume) upSent_[y % 3] = true;
+}
+
+template <bool kVolume, int kDir, int C>
 void LayerDiffuser::skipVoid(int y, int lo, int hi, float* debt) {
-  // What visit() does for each void voxel: in-layer error never reaches a
-  // void cell (neighbours send only to solid ones), the error from below
-  // goes to the debt in scan order, and nothing is sent up.
+  // What a voxel does at a void cell: in-layer error never reaches it
+  // (what its neighbours send it is zero), the error from below goes to
+  // the debt in scan order, and nothing is sent up.
   if (!kVolume) return;
   up_[y % 3].clear(std::size_t(lo) + 1, std::size_t(hi) + 1);
   if (plane_->zeroRows[y]) return;
-  const std::size_t row = std::size_t(y) * nx_;
-  for (int x = kDir > 0 ? lo : hi - 1; x != (kDir > 0 ? hi : lo - 1); x += kDir) {
-    float e[kDense > 0 ? kDense : 1] = {};
-    plane_->cells.readDense<kDense>(row + x, e);
-    for (int c = 0; c < kDense; ++c) debt[c] += e[c];
-  }
+  const float* plane = plane_->cells.data() + std::size_t(y) * nx_ * C;
+  for (int x = kDir > 0 ? lo : hi - 1; x != (kDir > 0 ? hi : lo - 1); x += kDir)
+    for (int c = 0; c < C; ++c) debt[c] += plane[x * C + c];
 }
 
-template <bool kVolume, int kDir, int kDense>
+template <bool kVolume, int kDir>
 [[gnu::always_inline]] inline engine::MaterialSlot LayerDiffuser::visit(int x, int y, float* debt) {
+  // A sparse print: the voxel's channels, one or two of many, by their
+  // bits; the rule is scanSolid's.
   const std::size_t cell = std::size_t(y) * nx_ + x;
   const std::size_t v = base_ + cell;
   const int n = mix_.size(v);
@@ -162,123 +310,75 @@ template <bool kVolume, int kDir, int kDense>
   const engine::Shares quantities = mix_.quantities(v);
   ChannelMask own = 0;
   for (int i = 0; i < n; ++i) own |= ChannelMask(1) << channels_.channelOf(materials[i]);
-  // A voxel only holds error of its own materials: the rest goes to the
-  // debt, and it takes the debt of its own materials. It takes, among its
-  // own materials, the one with the largest corrected quantity; ties go to
-  // the lower slot, whatever order the volume stage listed the materials
-  // in. The choice is as good as random (it is the dither), so it is made
-  // with selects rather than branches.
-  //
-  // `sent` is the error to send: dense, every channel (those not the
-  // voxel's are zero); sparse, the voxel's channels in list order.
+  float* e = e_.data();
+  ChannelMask arrived = cur_.drainInto(x + 1, e);
+  if (kVolume) arrived |= plane_->cells.drainInto(cell, e);
+  for (ChannelMask b = arrived & ~own; b; b &= b - 1) {
+    const int c = std::countr_zero(b);
+    debt[c] += e[c];
+    e[c] = 0;
+  }
+  if (n == 0) {
+    if (kVolume) up_[y % 3].clear(x + 1);
+    return 0;
+  }
+  // `sent`: the error to send, the voxel's channels in list order.
   float sent[engine::kMaxMaterialsPerVoxel];
   int list[engine::kMaxMaterialsPerVoxel];
   int k = 0;
-  engine::MaterialSlot bestSlot = 0;
-  if constexpr (kDense > 0) {
-    // Every index into the locals is a constant, so they stay in
-    // registers (a store by a computed index and a wider load after it
-    // stall on store forwarding).
-    // Void voxels never get here: scanRow hands them to skipVoid.
-    float e[kDense] = {};
-    cur_.drainDense<kDense>(x, e);
-    if (kVolume) plane_->cells.readDense<kDense>(cell, e);  // rewritten once this layer's rows around it are done
-    float q[kDense] = {};
-    for (int i = 0; i < n; ++i) {
-      const int ch = channels_.channelOf(materials[i]);
-      for (int c = 0; c < kDense; ++c) q[c] = ch == c ? quantities[i] : q[c];
-    }
-    float bestValue = 0;
-    int best = -1;
-    for (int c = 0; c < kDense; ++c) {
-      const bool mine = own >> c & 1;
-      debt[c] += mine ? 0.f : e[c];
-      e[c] = mine ? (e[c] + debt[c]) + q[c] : 0.f;
-      debt[c] = mine ? 0.f : debt[c];
-      const engine::MaterialSlot slot = channels_.slotOf(c);
-      const bool better = mine && (best < 0 || e[c] > bestValue || (e[c] == bestValue && slot < bestSlot));
-      best = better ? c : best;
-      bestValue = better ? e[c] : bestValue;
-      bestSlot = better ? slot : bestSlot;
-    }
-    for (int c = 0; c < kDense; ++c) sent[c] = c == best ? e[c] - 1 : e[c];
-  } else {
-    float* e = e_.data();
-    ChannelMask arrived = cur_.drainInto(x, e);
-    if (kVolume) arrived |= plane_->cells.drainInto(cell, e);
-    for (ChannelMask b = arrived & ~own; b; b &= b - 1) {
-      const int c = std::countr_zero(b);
-      debt[c] += e[c];
-      e[c] = 0;
-    }
-    if (n == 0) {
-      if (kVolume) up_[y % 3].clear(x + 1);
-      return 0;
-    }
-    for (ChannelMask b = own; b; b &= b - 1) {
-      const int c = std::countr_zero(b);
-      e[c] += debt[c];
-      debt[c] = 0;
-      list[k++] = c;
-    }
-    int best = channels_.channelOf(materials[0]);
-    e[best] += quantities[0];
-    float bestValue = e[best];
-    bestSlot = materials[0];
-    for (int i = 1; i < n; ++i) {
-      const int c = channels_.channelOf(materials[i]);
-      e[c] += quantities[i];
-      const bool better = e[c] > bestValue || (e[c] == bestValue && materials[i] < bestSlot);
-      best = better ? c : best;
-      bestValue = better ? e[c] : bestValue;
-      bestSlot = better ? materials[i] : bestSlot;
-    }
-    e[best] -= 1;
-    // Copied out of e_ so that the compiler need not reload it after every
-    // store into a cell; e_ is left zero for the next voxel.
-    for (int i = 0; i < k; ++i) sent[i] = e[list[i]], e[list[i]] = 0;
+  for (ChannelMask b = own; b; b &= b - 1) {
+    const int c = std::countr_zero(b);
+    e[c] += debt[c];
+    debt[c] = 0;
+    list[k++] = c;
   }
-  spread<kVolume, kDir, kDense>(x, y, own, list, sent, k, debt);
+  int best = channels_.channelOf(materials[0]);
+  e[best] += quantities[0];
+  float bestValue = e[best];
+  engine::MaterialSlot bestSlot = materials[0];
+  for (int i = 1; i < n; ++i) {
+    const int c = channels_.channelOf(materials[i]);
+    e[c] += quantities[i];
+    const bool better = e[c] > bestValue || (e[c] == bestValue && materials[i] < bestSlot);
+    best = better ? c : best;
+    bestValue = better ? e[c] : bestValue;
+    bestSlot = better ? materials[i] : bestSlot;
+  }
+  e[best] -= 1;
+  // Copied out of e_ so that the compiler need not reload it after every
+  // store into a cell; e_ is left zero for the next voxel.
+  for (int i = 0; i < k; ++i) sent[i] = e[list[i]], e[list[i]] = 0;
+  spread<kVolume, kDir>(x, y, own, list, sent, k, debt);
   return bestSlot;
 }
 
-template <bool kVolume, int kDir, int kDense>
+template <bool kVolume, int kDir>
 [[gnu::always_inline]] inline void LayerDiffuser::spread(int x, int y, ChannelMask own, const int* list,
                                                           const float* e, int n, float* debt) {
-  const std::size_t cell = std::size_t(y) * nx_ + x;
-  auto send = [&](ErrorCells& to, std::size_t at, float w) {
-    if constexpr (kDense > 0)
-      to.addDense<kDense>(at, e, w);
-    else
-      to.add(at, own, list, e, n, w);
-  };
-  const int ahead = x + kDir, behind = x - kDir;
-  const bool aheadIn = ahead >= 0 && ahead < nx_, behindIn = behind >= 0 && behind < nx_, below = y + 1 < ny_;
-  const int solid = (aheadIn && this->solid(cell + kDir)) | (below && behindIn && this->solid(cell + nx_ - kDir)) << 1 |
-                    (below && this->solid(cell + nx_)) << 2 | (below && aheadIn && this->solid(cell + nx_ + kDir)) << 3;
-  if (solid) {
-    const float* w = layerWeight_[solid];
-    if (solid & 1) send(cur_, ahead, w[0]);
-    if (solid & 2) send(next_, behind, w[1]);
-    if (solid & 4) send(next_, x, w[2]);
-    if (solid & 8) send(next_, ahead, w[3]);
+  auto send = [&](ErrorCells& to, int at, float w) { to.add(at + 1, own, list, e, n, w); };
+  const int taps = tapsOf<kDir>(x, y);
+  if (taps) {
+    const float* w = layerWeight_[taps];
+    if (taps & 1) send(cur_, x + kDir, w[0]);
+    if (taps & 2) send(next_, x - kDir, w[1]);
+    if (taps & 4) send(next_, x, w[2]);
+    if (taps & 8) send(next_, x + kDir, w[3]);
   } else if (!kVolume) {
-    // No neighbour can take it.
-    if constexpr (kDense > 0)
-      for (int c = 0; c < kDense; ++c) debt[c] += e[c];
-    else
-      for (int i = 0; i < n; ++i) debt[list[i]] += e[i];
+    for (int i = 0; i < n; ++i) debt[list[i]] += e[i];  // no neighbour can take it
   }
   if (!kVolume) return;
-  // Up: the voxel's share for the next layer waits in its row's buffer
-  // until sendUp() gathers the rows into the plane.
   const int xs = (x > 0) | (x + 1 < nx_) << 1, ys = (y > 0) | (y + 1 < ny_) << 1;
-  const float scale = upScale_[solid != 0][xs][ys];
-  if constexpr (kDense > 0)
-    up_[y % 3].assignDense<kDense>(x + 1, e, scale);
-  else
-    up_[y % 3].assign(x + 1, own, list, e, n, scale);
+  up_[y % 3].assign(x + 1, own, list, e, n, upScale_[taps != 0][xs][ys]);
   upSent_[y % 3] = true;
+}
+
+template <int kDir>
+[[gnu::always_inline]] inline int LayerDiffuser::tapsOf(int x, int y) const {
+  const std::size_t cell = std::size_t(y) * nx_ + x;
+  const int ahead = x + kDir, behind = x - kDir;
+  const bool aheadIn = ahead >= 0 && ahead < nx_, behindIn = behind >= 0 && behind < nx_, below = y + 1 < ny_;
+  return (aheadIn && solid(cell + kDir)) | (below && behindIn && solid(cell + nx_ - kDir)) << 1 |
+         (below && solid(cell + nx_)) << 2 | (below && aheadIn && solid(cell + nx_ + kDir)) << 3;
 }
 
 void LayerDiffuser::sendUp(int y) {

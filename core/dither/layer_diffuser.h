@@ -64,13 +64,26 @@ class LayerDiffuser {
   // anything, and without it every member was reloaded after each voxel's.
   template <bool kVolume, int kDir, int kDense>
   void scanRow(int y, float* debt, std::uint8_t* __restrict row);
-  // Dense: the void voxels [lo, hi) of row y at once.
-  template <bool kVolume, int kDir, int kDense>
+  // Dense: the row's inputs, which do not depend on the error (each
+  // voxel's shares by channel, its channels, its solid taps), gathered
+  // before its scan, so that the scan is the error's arithmetic alone
+  // (2.2x faster than gathering voxel by voxel).
+  template <int kDir, int C>
+  void gatherRow(int y);
+  // Dense: the solid voxels [lo, hi) of row y, or the void ones.
+  template <bool kVolume, int kDir, int C>
+  void scanSolid(int y, int lo, int hi, float* debt, std::uint8_t* __restrict row);
+  template <bool kVolume, int kDir, int C>
   void skipVoid(int y, int lo, int hi, float* debt);
-  template <bool kVolume, int kDir, int kDense>
+  // Sparse: one voxel, and what it sends.
+  template <bool kVolume, int kDir>
   engine::MaterialSlot visit(int x, int y, float* debt);
-  template <bool kVolume, int kDir, int kDense>
+  template <bool kVolume, int kDir>
   void spread(int x, int y, ChannelMask own, const int* list, const float* sent, int n, float* debt);
+  // Which in-layer taps of voxel (x, y) are solid: bit t for
+  // kLayerTaps[t] (ahead, behind-below, below, ahead-below).
+  template <int kDir>
+  int tapsOf(int x, int y) const;
   // Volume: after row y, writes the plane rows this layer has finished
   // sending to (row y-1, and row y after the last row).
   void sendUp(int y);
@@ -86,6 +99,8 @@ class LayerDiffuser {
   // What a voxel sends up per unit of binomial weight, by [any in-layer tap
   // non-void][x inside on the left | right << 1][same for y].
   float upScale_[2][4][4];
+  // This row and the next: a cell of padding either side (cell x + 1 is
+  // voxel x), where dense voxels at the row's ends send zero.
   ErrorCells cur_, next_;
   // Volume: what row y sends up, in up_[y % 3], one cell of padding either
   // side, and whether any voxel of it sent anything; once the row is done,
@@ -94,6 +109,10 @@ class LayerDiffuser {
   ErrorCells up_[3], across_[3], zero_;
   bool upSent_[3] = {};
   std::vector<float> e_;  // sparse: corrected error of the voxel being visited; zero between voxels
+  // Dense: gatherRow's inputs for the row being scanned, per voxel x.
+  std::vector<float> shares_;          // x * channels + c: the voxel's share of channel c
+  std::vector<std::uint8_t> own_;      // bit c: the voxel holds channel c; zero: void
+  std::vector<std::uint8_t> taps_;     // tapsOf
   std::size_t base_ = 0;
   int layer_ = 0;
   float* debt_ = nullptr;

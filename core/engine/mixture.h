@@ -73,6 +73,8 @@ class MixtureGrid {
   void releaseFrom(std::size_t first);
   // Number of (material, quantity) entries stored for voxel v.
   int size(std::size_t v) const { return count_[v]; }
+  // Every voxel's size(), for scans that read a row of them at once.
+  const std::uint8_t* sizes() const { return count_.data(); }
   // The first voxel in [v, end) that is not void, or end. Skips void a
   // word at a time: scans over a print's empty space cost next to nothing.
   // Inline for the common answer, v itself: scans over dense parts ask

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
 
@@ -43,6 +45,32 @@ TEST_P(Diffusion, SameOutputForAnyThreadCountAndSlabHeight) {
   EXPECT_EQ(run(2, 1), reference);
   EXPECT_EQ(run(2, 7), reference);
   EXPECT_EQ(run(1, 24), reference);
+}
+
+TEST_P(Diffusion, DenseAndSparseScansChooseAlike) {
+  // The graded ball alone has three channels, a dense print (each row's
+  // inputs gathered, then scanned); beside a box of three other materials,
+  // past a gap of void, it has six, a sparse one (voxel by voxel). Void
+  // keeps the box's error away, so the ball must come out the same.
+  const testing::TestPrint ball = testing::gradedBall(24);
+  testing::TestPrint wide = ball;
+  wide.nx = ball.nx + 12;
+  wide.mixture = [&](int x, int y, int z) {
+    if (x < ball.nx) return ball.mixture(x, y, z);
+    if (x < ball.nx + 4) return Mixture{};
+    return Mixture{{4, 5, 6}, {0.2f, 0.3f + 0.01f * float(y), 0.5f}};
+  };
+  ErrorDiffusionDitherer dense(GetParam()), sparse(GetParam());
+  const auto alone = testing::ditherPrint(dense, ball, 5);
+  const auto beside = testing::ditherPrint(sparse, wide, 5);
+  int differing = 0;
+  for (int z = 0; z < ball.nz; ++z)
+    for (int y = 0; y < ball.ny; ++y)
+      for (int x = 0; x < ball.nx; ++x)
+        differing += alone[(std::size_t(z) * ball.ny + y) * ball.nx + x] !=
+                     beside[(std::size_t(z) * wide.ny + y) * wide.nx + x];
+  EXPECT_EQ(differing, 0);
+  EXPECT_NE(std::count(beside.begin(), beside.end(), 6), 0);
 }
 
 TEST_P(Diffusion, PlateOfManyMaterialsKeepsEveryTotal) {
