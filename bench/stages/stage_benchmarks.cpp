@@ -152,6 +152,7 @@ void MarbleVolumeStage(benchmark::State& state) {
 BENCHMARK(MarbleVolumeStage)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Floyd-Steinberg over one 1800 x 1800 layer of a two-material gradient.
+// Real time: the next rows' inputs are gathered on another core.
 void FloydSteinbergLayer(benchmark::State& state) {
   const int n = 1800;
   engine::MixtureGrid mixtures(std::size_t(n) * n, 2);
@@ -167,7 +168,7 @@ void FloydSteinbergLayer(benchmark::State& state) {
   for (auto _ : state) ditherer->ditherSlab(mixtures, {n, n, 1, 0}, out);
   state.SetItemsProcessed(state.iterations() * std::int64_t(n) * n);
 }
-BENCHMARK(FloydSteinbergLayer)->Unit(benchmark::kMillisecond);
+BENCHMARK(FloydSteinbergLayer)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One 3600 x 3600 slice (12 inches at 300 DPI): a disc of one material
 // (range 0), or of two materials dithered at random half and half (1).

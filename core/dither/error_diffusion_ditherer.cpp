@@ -29,8 +29,9 @@ std::string ErrorDiffusionDitherer::name() const {
 std::size_t ErrorDiffusionDitherer::bytesFor(const SlabShape& shape) const {
   const std::size_t C = std::max(channels_.count(), expectedMaterials_);
   const std::size_t row = std::size_t(shape.nx) * ErrorCells::bytesPerCell(C);
-  if (mode_ == DiffusionMode::Layer) return 2 * row * std::size_t(std::max(1, shape.nz));
-  return std::size_t(shape.ny) * (row + 1) + kLayersInFlight * LayerDiffuser::kRowBuffers * row;
+  const std::size_t inputs = LayerDiffuser::inputBytes(shape.nx, int(C));
+  if (mode_ == DiffusionMode::Layer) return (2 * row + inputs) * std::size_t(std::max(1, shape.nz));
+  return std::size_t(shape.ny) * (row + 1) + kLayersInFlight * (LayerDiffuser::kRowBuffers * row + inputs);
 }
 
 void ErrorDiffusionDitherer::preparePlane(const SlabShape& shape) {

@@ -4,6 +4,9 @@
 #include <bit>
 #include <cstring>
 
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
 namespace openfab::dither {
 namespace {
 
@@ -60,15 +63,20 @@ LayerDiffuser::LayerDiffuser(const engine::MixtureGrid& mixtures, const Material
   cur_.reset(nx + 2, C);
   next_.reset(nx + 2, C);
   if (ErrorCells::isDense(C)) {
-    shares_.resize(std::size_t(nx) * C);
-    own_.resize(nx);
-    taps_.resize(nx);
+    shares_.resize(std::size_t(kInputRows) * nx * C);
+    own_.resize(std::size_t(kInputRows) * nx);
+    taps_.resize(std::size_t(kInputRows) * nx);
   }
   if (plane) {
     for (ErrorCells& row : up_) row.reset(nx + 2, C);
     for (ErrorCells& row : across_) row.reset(nx, C);
     zero_.reset(nx, C);
   }
+}
+
+std::size_t LayerDiffuser::inputBytes(int nx, int channels) {
+  if (!ErrorCells::isDense(channels)) return 0;
+  return std::size_t(kInputRows) * nx * (channels * sizeof(float) + 2);
 }
 
 void LayerDiffuser::begin(std::size_t base, int globalLayer, float* debt, std::uint8_t* out) {
@@ -108,17 +116,45 @@ void LayerDiffuser::scan(int y0, int y1) {
     std::copy_n(debt_, kDense, local);
     debt = local;
   }
-  for (int y = y0; y < y1; ++y) {
-    if (kVolume) upSent_[y % 3] = false;
-    std::uint8_t* row = out_ + std::size_t(y) * nx_;
-    if ((y + layer_) & 1)
-      scanRow<kVolume, -1, kDense>(y, debt, row);
-    else
-      scanRow<kVolume, 1, kDense>(y, debt, row);
-    // Every cell of the row was visited, hence cleared: the buffers of
-    // this row serve the row after next.
-    std::swap(cur_, next_);
-    if (kVolume) sendUp(y);
+  auto scanRows = [&](int a, int b) {
+    for (int y = a; y < b; ++y) {
+      if (kVolume) upSent_[y % 3] = false;
+      std::uint8_t* row = out_ + std::size_t(y) * nx_;
+      if ((y + layer_) & 1)
+        scanRow<kVolume, -1, kDense>(y, debt, row);
+      else
+        scanRow<kVolume, 1, kDense>(y, debt, row);
+      // Every cell of the row was visited, hence cleared: the buffers of
+      // this row serve the row after next.
+      std::swap(cur_, next_);
+      if (kVolume) sendUp(y);
+    }
+  };
+  if constexpr (kDense == 0) {
+    scanRows(y0, y1);
+  } else if constexpr (kVolume) {
+    // The 3D wavefront keeps the cores busy with two layers in flight:
+    // each row is gathered just before its scan, while it is in cache.
+    for (int y = y0; y < y1; ++y) {
+      gatherRows<kDense>(y, y + 1);
+      scanRows(y, y + 1);
+    }
+  } else {
+    // The scan is serial (the debt follows it through the layer), its
+    // inputs are not: on a free core the next band is gathered meanwhile,
+    // which matters when a slab has fewer layers than cores, as the first
+    // slice's has. Isolated, so that waiting for it never starts another
+    // layer's work, and its diffuser, on this thread.
+    tbb::this_task_arena::isolate([&] {
+      tbb::task_group ahead;
+      gatherRows<kDense>(y0, std::min(y0 + kGatherBand, y1));
+      for (int band = y0; band < y1; band += kGatherBand) {
+        const int next = std::min(band + kGatherBand, y1);
+        if (next < y1) ahead.run([this, next, y1] { gatherRows<kDense>(next, std::min(next + kGatherBand, y1)); });
+        scanRows(band, next);
+        ahead.wait();
+      }
+    });
   }
   if constexpr (kDense > 0) std::copy_n(local, kDense, debt_);
 }
@@ -129,10 +165,9 @@ void LayerDiffuser::scanRow(int y, float* debt, std::uint8_t* __restrict row) {
   if constexpr (kDense == 0) {
     for (int x = start; x != end; x += kDir) row[x] = visit<kVolume, kDir>(x, y, debt);
   } else {
-    gatherRow<kDir, kDense>(y);
     // Runs of solid voxels, and of void (whole rows and spans outside
     // objects), which only skipVoid sees.
-    const std::uint8_t* own = own_.data();
+    const std::uint8_t* own = own_.data() + std::size_t(y % kInputRows) * nx_;
     for (int x = start; x != end;) {
       const bool solid = own[x] != 0;
       int stop = x;
@@ -149,13 +184,23 @@ void LayerDiffuser::scanRow(int y, float* debt, std::uint8_t* __restrict row) {
   }
 }
 
+template <int C>
+void LayerDiffuser::gatherRows(int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    if ((y + layer_) & 1)
+      gatherRow<-1, C>(y);
+    else
+      gatherRow<1, C>(y);
+}
+
 template <int kDir, int C>
 void LayerDiffuser::gatherRow(int y) {
   const std::size_t first = base_ + std::size_t(y) * nx_, last = first + nx_;
+  const std::size_t slot = std::size_t(y % kInputRows) * nx_;
   // Restrict: byte stores may alias anything, the grid's members included.
-  float* __restrict shares = shares_.data();
-  std::uint8_t* __restrict own = own_.data();
-  std::uint8_t* __restrict taps = taps_.data();
+  float* __restrict shares = shares_.data() + slot * C;
+  std::uint8_t* __restrict own = own_.data() + slot;
+  std::uint8_t* __restrict taps = taps_.data() + slot;
   // The taps inside the row eight voxels at a time (a byte per voxel of
   // each solid neighbour's bit), the row's ends by tapsOf.
   const std::uint8_t* size = mix_.sizes() + first;
@@ -203,9 +248,10 @@ void LayerDiffuser::scanSolid(int y, int lo, int hi, float* runDebt, std::uint8_
   // members, each store into a cell would make the compiler reload them.
   float* __restrict cur = cur_.data() + C;  // cell x at x * C: one cell of padding either side
   float* __restrict next = next_.data() + C;
-  const float* __restrict shares = shares_.data();
-  const std::uint8_t* __restrict own = own_.data();
-  const std::uint8_t* __restrict taps = taps_.data();
+  const std::size_t slot = std::size_t(y % kInputRows) * nx_;
+  const float* __restrict shares = shares_.data() + slot * C;
+  const std::uint8_t* __restrict own = own_.data() + slot;
+  const std::uint8_t* __restrict taps = taps_.data() + slot;
   const float* __restrict plane = kVolume ? plane_->cells.data() + std::size_t(y) * nx_ * C : nullptr;
   float* __restrict up = kVolume ? up_[y % 3].data() + C : nullptr;  // padded like cur
   engine::MaterialSlot slotOf[C];

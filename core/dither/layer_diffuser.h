@@ -9,7 +9,8 @@
 // edges, come from tables built once, so no voxel divides.
 //
 // A LayerDiffuser holds the row buffers of one layer in flight, about
-// kRowBuffers * nx * ErrorCells::bytesPerCell(channels) bytes; rows of a layer may be
+// kRowBuffers * nx * ErrorCells::bytesPerCell(channels) bytes, and the
+// gathered inputs of kInputRows rows (inputBytes); rows of a layer may be
 // run in several calls (the 3D wavefront runs them band by band).
 #include <cstdint>
 #include <vector>
@@ -37,6 +38,14 @@ class LayerDiffuser {
   // In-layer: this row, next row; Volume: also what the last three rows
   // send up, their sums along x, and a row of zeros.
   static constexpr int kRowBuffers = 9;
+  // Dense: rows' inputs are gathered a band at a time, into row slot
+  // y % kInputRows; in Layer mode the next band is gathered on another
+  // core, if one is free, while this band is scanned.
+  static constexpr int kGatherBand = 8;
+  static constexpr int kInputRows = 2 * kGatherBand;
+  // The bytes of those slots for a row of nx voxels and `channels`
+  // channels (zero for a sparse print, which gathers nothing).
+  static std::size_t inputBytes(int nx, int channels);
 
   // `plane` null: Layer mode (Floyd-Steinberg in the layer only). Otherwise
   // Volume mode: `plane` holds, per cell of the layer, the error sent up
@@ -64,10 +73,12 @@ class LayerDiffuser {
   // anything, and without it every member was reloaded after each voxel's.
   template <bool kVolume, int kDir, int kDense>
   void scanRow(int y, float* debt, std::uint8_t* __restrict row);
-  // Dense: the row's inputs, which do not depend on the error (each
+  // Dense: the rows' inputs, which do not depend on the error (each
   // voxel's shares by channel, its channels, its solid taps), gathered
-  // before its scan, so that the scan is the error's arithmetic alone
+  // before their scan, so that the scan is the error's arithmetic alone
   // (2.2x faster than gathering voxel by voxel).
+  template <int C>
+  void gatherRows(int y0, int y1);
   template <int kDir, int C>
   void gatherRow(int y);
   // Dense: the solid voxels [lo, hi) of row y, or the void ones.
@@ -109,10 +120,10 @@ class LayerDiffuser {
   ErrorCells up_[3], across_[3], zero_;
   bool upSent_[3] = {};
   std::vector<float> e_;  // sparse: corrected error of the voxel being visited; zero between voxels
-  // Dense: gatherRow's inputs for the row being scanned, per voxel x.
-  std::vector<float> shares_;          // x * channels + c: the voxel's share of channel c
-  std::vector<std::uint8_t> own_;      // bit c: the voxel holds channel c; zero: void
-  std::vector<std::uint8_t> taps_;     // tapsOf
+  // Dense: gatherRow's inputs, per voxel x of row slot s (y % kInputRows).
+  std::vector<float> shares_;          // (s * nx + x) * channels + c: the voxel's share of channel c
+  std::vector<std::uint8_t> own_;      // s * nx + x; bit c: the voxel holds channel c; zero: void
+  std::vector<std::uint8_t> taps_;     // s * nx + x; tapsOf
   std::size_t base_ = 0;
   int layer_ = 0;
   float* debt_ = nullptr;

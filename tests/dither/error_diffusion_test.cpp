@@ -150,11 +150,12 @@ TEST(VolumeDiffusion, HoldsOneLayerOfErrorsHoweverTallThePrint) {
   p.mixture = [](int x, int, int z) { return Mixture{{1, 2}, {float(x) / 29, 1 - float(x) / 29}}; };
   ErrorDiffusionDitherer d(DiffusionMode::Volume);
   const SlabShape slab{30, 20, 8, 0};
-  // The plane (and a flag per row), and nine rows for each of the two
-  // layers in flight; a cell of a two-material print is a float per
-  // channel, no mask.
+  // The plane (and a flag per row), and for each of the two layers in
+  // flight nine rows of cells and the gathered inputs of 16 rows (a share
+  // per channel, a byte of channels, a byte of taps per voxel); a cell of
+  // a two-material print is a float per channel, no mask.
   const std::size_t cell = 2 * sizeof(float);
-  EXPECT_EQ(d.bytesFor(slab), (20 + 2 * 9) * 30 * cell + 20);
+  EXPECT_EQ(d.bytesFor(slab), (20 + 2 * 9) * 30 * cell + 20 + 2 * 16 * 30 * (cell + 2));
   for (int z0 = 0; z0 < p.nz; z0 += 8) {
     const engine::MixtureGrid grid = testing::slabGrid(p, z0, 8);
     std::vector<std::uint8_t> slots(grid.voxelCount());
