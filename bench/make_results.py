@@ -1,7 +1,12 @@
 #!/usr/bin/env python3
 """Writes bench/RESULTS.md from the JSON reports in bench/results/: the
 render and fablet runs in the columns of the thesis's Table 7.1, set
-against the thesis's own figures, then the stage benchmarks."""
+against the thesis's own figures, then the stage benchmarks.
+  bench/make_results.py [--record-host]
+--record-host (run-suite.sh, as a suite starts) first writes the date and
+this machine's CPU into bench/results/host.json; RESULTS.md names the
+machine from there, so that rewriting it elsewhere (after profiles.md
+changes) does not relabel the suite's figures."""
 import datetime
 import json
 import os
@@ -40,10 +45,22 @@ THESIS = {"3-inch rhino": 0.12e9 / (7 * 60), "6-inch marble table": 1.2e9 / (25 
 # the rhino), compared at the thesis's size.
 THESIS_ROWS = {("fablet_Spikes_png", 3): "3-inch rhino", ("world_marble-table", 6): "6-inch marble table"}
 
+def this_host():
+    return {"date": datetime.date.today().isoformat(), "cpu": cpu(), "threads": os.cpu_count()}
+
+
+if "--record-host" in sys.argv[1:]:
+    os.makedirs(results, exist_ok=True)
+    with open(os.path.join(results, "host.json.partial"), "w") as f:
+        json.dump(this_host(), f, indent=2)
+    os.replace(os.path.join(results, "host.json.partial"), os.path.join(results, "host.json"))
+    sys.exit(0)
+host = load("host.json") or this_host()
+
 lines = [
     "# Benchmark results",
     "",
-    f"Recorded {datetime.date.today().isoformat()} on {cpu()}, {os.cpu_count()} hardware threads,",
+    f"Recorded {host['date']} on {host['cpu']}, {host['threads']} hardware threads,",
     "by `bench/run-suite.sh` (each benchmark's JSON is in `bench/results/`).",
     "",
     "## Renders (the columns of the thesis's Table 7.1)",
@@ -82,6 +99,11 @@ if first:
         t = sorted(r["first_slice_seconds"] for r in rs)
         lines.append(f"| {name} | {size:g} in | {fablets} | {len(t)} | {t[len(t) // 2]:.2f} s | {t[0]:.2f} s | "
                      f"{t[-1]:.2f} s | {max(r['peak_rss_bytes'] for r in rs) >> 20} MB |")
+    around = [load(f"host_speed_first_slice_{when}.json") for when in ("start", "end")]
+    if all(around):
+        start, end = (s["volume_phase"]["mvoxels_per_s"] for s in around)
+        lines += ["", f"The host-speed check (below) just before these runs: {start:.1f} M voxels/s; just after: "
+                  f"{end:.1f}."]
 lines += ["", "Thesis, for comparison: " + ", ".join(
     f"{k} {v / 1e6:.2f} M voxels/s" for k, v in THESIS.items()) + " (target: 100 times these).", ""]
 

@@ -16,6 +16,7 @@ sizes=("${@:-3 6 12}")
 # while the suite did (its speed swings by a third within an hour).
 speed_check() { "$build/bench/openfl/openfab_bench_openfl" --json "$root/bench/results/host_speed_$1.json" >/dev/null; }
 mkdir -p "$root/bench/results"
+python3 "$root/bench/make_results.py" --record-host
 speed_check start
 "$root/bench/render/run.sh" "$build" ${sizes[@]}
 "$root/bench/render/run_fablets.sh" "$build" ${sizes[@]}

@@ -6,7 +6,9 @@
 # an hour on a slow machine. Each workload runs three times compiling its
 # fablets in memory, then three times from a fablet cache that a first run
 # filled (how a repeated `openfab render` starts). Writes
-# bench/results/first_slice.json.
+# bench/results/first_slice.json, and the host-speed check just before and
+# after the runs (host_speed_first_slice_{start,end}.json), since the
+# first slices may be re-run apart from the rest of the suite.
 #   bench/render/run_first_slices.sh [BUILD_DIR] [SIZE]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -26,6 +28,9 @@ runs() {  # runs TAG [ARGS...]: three first slices of every workload
     done
   done
 }
+speed_check() { "$build/bench/openfl/openfab_bench_openfl" --json "$root/bench/results/host_speed_first_slice_$1.json" >/dev/null; }
+mkdir -p "$root/bench/results"
+speed_check start
 runs compiled
 # Fill the cache, then time the runs that find their fablets in it.
 "$bin" --height-in 1 --slices 1:1 "${spikes_args[@]}" --fablet-cache "$cache" --json "$prime"
@@ -34,5 +39,5 @@ for world in "${world_samples[@]}"; do
 done
 runs cached --fablet-cache "$cache"
 rm -rf "$cache" "$prime"
-mkdir -p "$root/bench/results"
+speed_check end
 "$root/bench/render/merge_runs.py" "$tmp" "$root/bench/results/first_slice.json"
