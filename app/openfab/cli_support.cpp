@@ -30,7 +30,7 @@ std::shared_ptr<fablet::FabletRuntime> fabletRuntimeFor(const std::filesystem::p
   options.device = device;
   options.cacheRoot = openfl::defaultCacheRoot();
   auto runtime = std::make_shared<fablet::FabletRuntime>(std::move(options));
-  if (world::bindsFablets(world)) runtime->openDeviceAhead();
+  if (const auto fablets = world::fabletFiles(world); !fablets.empty()) runtime->startAhead(fablets);
   return runtime;
 }
 

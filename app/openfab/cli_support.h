@@ -19,8 +19,8 @@ void warnAboutShapes(const world::FabWorld& world);
 
 // The fablet runtime render and export share: the device the user chose
 // and the on-disk fablet cache (compiled once, then loaded). When the world
-// file binds fablets, the device starts opening now, while the caller loads
-// the world.
+// file binds fablets, the device starts opening and the fablets compiling
+// now, while the caller loads the world.
 std::shared_ptr<fablet::FabletRuntime> fabletRuntimeFor(const std::filesystem::path& world, const std::string& device);
 
 std::string humanBytes(double bytes);

@@ -115,11 +115,15 @@ int run(int argc, char** argv) {
   // By default the fablet is compiled in memory, so compile time is part
   // of the measured start-up (and of the time to the first slice); with a
   // cache that holds it, a run starts as a repeated `openfab render` does,
-  // and as there the device opens while the world loads.
+  // and as there the device opens and the fablets compile while the world
+  // loads.
   fablet::RuntimeOptions runtime;
   runtime.cacheRoot = fabletCache;
   const auto fablets = std::make_shared<fablet::FabletRuntime>(runtime);
-  if (worldFile.empty() ? !fablet.empty() : world::bindsFablets(worldFile)) fablets->openDeviceAhead();
+  const std::vector<std::filesystem::path> ahead = !worldFile.empty() ? world::fabletFiles(worldFile)
+                                                   : fablet.empty()    ? std::vector<std::filesystem::path>{}
+                                                                       : std::vector<std::filesystem::path>{fablet};
+  if (!ahead.empty()) fablets->startAhead(ahead);
   world::FabWorld w;
   if (!worldFile.empty()) {
     w = world::loadFabWorld(worldFile);

@@ -45,15 +45,27 @@ std::shared_ptr<gpu::Device> FabletRuntime::device() {
   return device_;
 }
 
-void FabletRuntime::openDeviceAhead() {
+void FabletRuntime::startAhead(const std::vector<std::filesystem::path>& fablets) {
   std::lock_guard lock(mutex_);
-  if (device_ || opening_.valid()) return;
-  opening_ = std::async(std::launch::async, [selector = options_.device] { return std::make_shared<gpu::Device>(selector); });
+  if (!device_ && !opening_.valid())
+    opening_ = std::async(std::launch::async, [selector = options_.device] { return std::make_shared<gpu::Device>(selector); });
+  for (const std::filesystem::path& path : fablets)
+    if (!ahead_.contains(path)) ahead_.emplace(path, std::async(std::launch::async, [this, path] { return compileFile(path); }));
 }
 
 std::shared_ptr<const openfl::CompiledFablet> FabletRuntime::compiled(const std::filesystem::path& path,
                                                                       const FabletOverrides& overrides) {
   if (auto it = overrides.find(path); it != overrides.end()) return it->second;
+  std::shared_future<std::shared_ptr<const openfl::CompiledFablet>> ahead;
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = ahead_.find(path); it != ahead_.end()) ahead = it->second;
+  }
+  if (ahead.valid()) return ahead.get();  // rethrows what compiling it threw
+  return compileFile(path);
+}
+
+std::shared_ptr<const openfl::CompiledFablet> FabletRuntime::compileFile(const std::filesystem::path& path) {
   const std::string source = readSource(path, path.string());
   const std::string key = openfl::fabletContentHash(source, options_.compile);
   {

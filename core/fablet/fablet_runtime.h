@@ -16,6 +16,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/engine/placed_object.h"
 #include "core/gpu/device.h"
@@ -45,12 +46,16 @@ class FabletRuntime : public std::enable_shared_from_this<FabletRuntime> {
   // The device fablets run on, opened on first use. Throws GpuError when
   // there is no usable Vulkan device.
   std::shared_ptr<gpu::Device> device();
-  // Starts opening the device on another thread, for a caller that knows
-  // fablets will run (world::bindsFablets) and has the world's meshes to
-  // read meanwhile: a Vulkan instance loads every installed driver (75 ms
-  // of the 12-inch amber's first slice on lavapipe's machines). device()
-  // waits for it and throws what opening it threw.
-  void openDeviceAhead();
+  // Starts, on other threads, what the first stages will wait for, for a
+  // one-shot run (`openfab render`, `openfab export`) that knows the
+  // fablets its world binds (world::fabletFiles) and has the world's meshes
+  // to read meanwhile: opening the device (a Vulkan instance loads every
+  // installed driver, 75 ms of the 12-inch amber's first slice) and
+  // compiling each fablet or loading it from the cache (glslang's first
+  // compile in a process builds its built-in symbol tables, 0.15 s of one
+  // core, and a second compile waits for them). device() and the stages
+  // wait for these and throw what they threw.
+  void startAhead(const std::vector<std::filesystem::path>& fablets);
 
   std::unique_ptr<engine::VolumeStage> makeStage(const world::FabWorld& world, const world::Object& object,
                                                  const FabletOverrides& overrides);
@@ -58,12 +63,17 @@ class FabletRuntime : public std::enable_shared_from_this<FabletRuntime> {
  private:
   std::shared_ptr<const openfl::CompiledFablet> compiled(const std::filesystem::path& path,
                                                          const FabletOverrides& overrides);
+  // The fablet file compiled, or found in the caches.
+  std::shared_ptr<const openfl::CompiledFablet> compileFile(const std::filesystem::path& path);
 
   RuntimeOptions options_;
   std::mutex mutex_;
   std::shared_ptr<gpu::Device> device_;
   std::future<std::shared_ptr<gpu::Device>> opening_;  // openDeviceAhead's, until device() takes it
   std::map<std::string, std::shared_ptr<const openfl::CompiledFablet>> bySource_;  // in-memory compile cache
+  // startAhead's compiles by fablet file. Last, so that destroying the
+  // runtime waits for them before the members they use go.
+  std::map<std::filesystem::path, std::shared_future<std::shared_ptr<const openfl::CompiledFablet>>> ahead_;
 };
 
 }  // namespace openfab::fablet

@@ -276,13 +276,19 @@ FabWorld loadFabWorld(const std::filesystem::path& path) {
   return parseFabWorld(ss.str(), path);
 }
 
-bool bindsFablets(const std::filesystem::path& path) {
+std::vector<std::filesystem::path> fabletFiles(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   const nlohmann::json doc = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (!doc.is_object() || !doc.contains("objects") || !doc.at("objects").is_array()) return false;
-  const nlohmann::json& objects = doc.at("objects");
-  return std::any_of(objects.begin(), objects.end(),
-                     [](const nlohmann::json& o) { return o.is_object() && o.contains("fablet"); });
+  std::vector<std::filesystem::path> files;
+  if (!doc.is_object() || !doc.contains("objects") || !doc.at("objects").is_array()) return files;
+  for (const nlohmann::json& o : doc.at("objects")) {
+    if (!o.is_object() || !o.contains("fablet") || !o.at("fablet").is_object()) continue;
+    const nlohmann::json& file = o.at("fablet").value("file", nlohmann::json());
+    if (!file.is_string()) continue;
+    const std::filesystem::path resolved = resolve(path.parent_path(), file.get<std::string>());
+    if (std::find(files.begin(), files.end(), resolved) == files.end()) files.push_back(resolved);
+  }
+  return files;
 }
 
 nlohmann::json toJson(const FabWorld& world, const std::filesystem::path& relativeTo) {

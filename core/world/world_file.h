@@ -4,6 +4,7 @@
 // (meaning), and writing a world back out.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,11 +19,12 @@ FabWorld loadFabWorld(const std::filesystem::path& path);
 // resolve relative paths.
 FabWorld parseFabWorld(const std::string& text, const std::filesystem::path& path);
 
-// Whether any object of the .fab file binds a fablet, from its JSON alone,
-// without loading meshes: a caller can open the compute device while the
-// meshes load. False when the file cannot be read or parsed (loading it
-// then says why).
-bool bindsFablets(const std::filesystem::path& path);
+// The fablet files the .fab file's objects bind, each once, in object
+// order and resolved as loadFabWorld resolves them, from its JSON alone,
+// without loading meshes: a caller can open the compute device and compile
+// the fablets while the meshes load. Empty when the file cannot be read or
+// parsed (loading it then says why).
+std::vector<std::filesystem::path> fabletFiles(const std::filesystem::path& path);
 
 // The world as .fab JSON (transforms written as matrices, paths relative to
 // `relativeTo` when possible).

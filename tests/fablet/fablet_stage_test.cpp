@@ -128,18 +128,31 @@ TEST(FabletStage, BindingErrorsNameTheObjectAndTheUniform) {
   EXPECT_NE(errorOf(marbleWorld(unknown)).find("uniform 'sclae'"), std::string::npos);
 }
 
-TEST(FabletStage, ADeviceOpenedAheadServesTheStagesOrSaysWhyNot) {
-  auto rt = runtime();
-  rt->openDeviceAhead();
+TEST(FabletStage, WhatStartsAheadServesTheStagesOrSaysWhyNot) {
   const world::FabWorld w = marbleWorld(kMarble);
+  auto rt = runtime();
+  rt->startAhead({w.objects[0].fablet->path});
   EXPECT_NE(rt->makeStage(w, w.objects[0], {}), nullptr);
   EXPECT_EQ(rt->device(), rt->device());
-  // Opening it failed on the other thread: the error comes with the first
-  // stage that needs it.
+  // A fablet that fails to compile on the other thread: its error comes
+  // with the stage, naming the file and line as a compile on the spot does.
+  world::FabWorld broken = marbleWorld({});
+  broken.objects[0].fablet->path =
+      test::writeFablet("broken_ahead.ofl", "fablet Broken {\n  @Volume(@varying { VolumeAttributes attr }) {\n    return nope;\n  }\n}\n");
+  auto early = runtime();
+  early->startAhead({broken.objects[0].fablet->path});
+  try {
+    early->makeStage(broken, broken.objects[0], {});
+    FAIL() << "a broken fablet made a stage";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken_ahead.ofl:3:12"), std::string::npos) << e.what();
+  }
+  // Opening the device failed on the other thread: the error comes with
+  // the first stage that needs it.
   RuntimeOptions options;
   options.device = "no such device";
   auto wrong = std::make_shared<FabletRuntime>(options);
-  wrong->openDeviceAhead();
+  wrong->startAhead({});
   try {
     wrong->makeStage(w, w.objects[0], {});
     FAIL() << "opened a device that does not exist";

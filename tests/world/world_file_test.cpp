@@ -36,24 +36,30 @@ TEST(WorldFile, EverySampleLoads) {
   EXPECT_GE(samples, 18);
 }
 
-TEST(WorldFile, BindsFabletsAsTheLoadedWorldDoes) {
-  int withFablets = 0, without = 0;
+TEST(WorldFile, FabletFilesAreThoseTheLoadedWorldBinds) {
+  int withFablets = 0, without = 0, shared = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kSamples)) {
     if (entry.path().extension() != ".fab") continue;
     SCOPED_TRACE(entry.path().string());
     const world::FabWorld w = world::loadFabWorld(entry.path());
-    const bool binds = std::any_of(w.objects.begin(), w.objects.end(), [](const auto& o) { return o.fablet.has_value(); });
-    EXPECT_EQ(world::bindsFablets(entry.path()), binds);
-    (binds ? withFablets : without) += 1;
+    std::vector<std::filesystem::path> bound;
+    for (const auto& o : w.objects)
+      if (o.fablet && std::find(bound.begin(), bound.end(), o.fablet->path) == bound.end())
+        bound.push_back(o.fablet->path);
+      else if (o.fablet)
+        ++shared;
+    EXPECT_EQ(world::fabletFiles(entry.path()), bound);
+    (bound.empty() ? without : withFablets) += 1;
   }
   EXPECT_GT(withFablets, 0);
   EXPECT_GT(without, 0);
-  // What cannot be read says no; loading it says why.
+  EXPECT_GT(shared, 0);  // the marble table: one fablet on nine objects, named once
+  // What cannot be read names none; loading it says why.
   const auto dir = std::filesystem::temp_directory_path() / ("openfab-binds-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "cut.fab") << R"({"objects": [{"fablet": {"file": "a.ofl"})";
-  EXPECT_FALSE(world::bindsFablets(dir / "cut.fab"));
-  EXPECT_FALSE(world::bindsFablets(dir / "missing.fab"));
+  EXPECT_TRUE(world::fabletFiles(dir / "cut.fab").empty());
+  EXPECT_TRUE(world::fabletFiles(dir / "missing.fab").empty());
   std::filesystem::remove_all(dir);
 }
 
