@@ -69,7 +69,7 @@ class FabletRuntime : public std::enable_shared_from_this<FabletRuntime> {
   RuntimeOptions options_;
   std::mutex mutex_;
   std::shared_ptr<gpu::Device> device_;
-  std::future<std::shared_ptr<gpu::Device>> opening_;  // openDeviceAhead's, until device() takes it
+  std::future<std::shared_ptr<gpu::Device>> opening_;  // startAhead's, until device() takes it
   std::map<std::string, std::shared_ptr<const openfl::CompiledFablet>> bySource_;  // in-memory compile cache
   // startAhead's compiles by fablet file. Last, so that destroying the
   // runtime waits for them before the members they use go.
