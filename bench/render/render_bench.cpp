@@ -120,9 +120,11 @@ int run(int argc, char** argv) {
   fablet::RuntimeOptions runtime;
   runtime.cacheRoot = fabletCache;
   const auto fablets = std::make_shared<fablet::FabletRuntime>(runtime);
-  const std::vector<std::filesystem::path> ahead = !worldFile.empty() ? world::fabletFiles(worldFile)
-                                                   : fablet.empty()    ? std::vector<std::filesystem::path>{}
-                                                                       : std::vector<std::filesystem::path>{fablet};
+  std::vector<std::filesystem::path> ahead;
+  if (!worldFile.empty())
+    ahead = world::fabletFiles(worldFile);
+  else if (!fablet.empty())
+    ahead.push_back(fablet);
   if (!ahead.empty()) fablets->startAhead(ahead);
   world::FabWorld w;
   if (!worldFile.empty()) {

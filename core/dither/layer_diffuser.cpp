@@ -47,8 +47,8 @@ LayerDiffuser::LayerDiffuser(const engine::MixtureGrid& mixtures, const Material
       layerWeight_[solid][t] = (solid >> t & 1) ? share * kLayerTaps[t].weight / total : 0.f;
   }
   // Up-taps: a voxel's error times upScale_ is what each of its 3x3
-  // cells above gets per unit of binomial weight (the rows' gather,
-  // ErrorCells::setBinomial, applies the weights).
+  // cells above gets per unit of binomial weight (sendUp's gather,
+  // ErrorCells::setRowSums and setColumnSums, applies the weights).
   for (int anySolid = 0; anySolid < 2; ++anySolid) {
     const float layerShare = anySolid ? kInLayerShare : 0.f;
     for (int xs = 0; xs < 4; ++xs)
