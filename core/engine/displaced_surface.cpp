@@ -38,9 +38,9 @@ DisplacedSurface::DisplacedSurface(tessellate::SurfacePhase& phase, const voxel:
 }
 
 geometry::Box3 DisplacedSurface::reachOf(std::uint32_t t, geometry::Box3 base) const {
-  const double b = phase_.triangleBound(t);
-  base.lo -= glm::dvec3(b);
-  base.hi += glm::dvec3(b);
+  const geometry::Box3 motion = phase_.triangleMotion(t);
+  base.lo += motion.lo;
+  base.hi += motion.hi;
   return base;
 }
 
@@ -269,6 +269,15 @@ geometry::Box3 DisplacedSurface::displacedBox(const geometry::Box3& keepInside) 
   std::vector<geometry::Box3> base(T);
   for (std::uint32_t t = 0; t < T; ++t)
     for (int c = 0; c < 3; ++c) base[t].extend(frames.corner(t, c));
+  // Out of keepInside by no more than the bound's own rounding (an
+  // interval kernel's bound carries a relative slack of 1e-6) counts as
+  // touching it. Else a part displaced onto the plate by exactly its
+  // bound (the MagicPostcard's border) has every patch of its face reach
+  // a millionth of the bound below the plate, and all of them are
+  // displaced to check: 6.6 M micro vertices before the first slice.
+  geometry::Box3 inside = keepInside;
+  inside.lo -= glm::dvec3(2e-6 * phase_.bound());
+  inside.hi += glm::dvec3(2e-6 * phase_.bound());
   geometry::Box3 box;
   std::unordered_set<std::uint64_t> done;  // (triangle, patch) already displaced
   std::vector<std::uint32_t> order(T);
@@ -284,7 +293,7 @@ geometry::Box3 DisplacedSurface::displacedBox(const geometry::Box3& keepInside) 
       std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return reachExtreme[a] < reachExtreme[b]; });
       // A patch matters if it can reach beyond this: the next voxel centre
       // outside the face (a centre on the face is inside, so reaching it
-      // counts), or the outside of keepInside.
+      // counts), or the outside of keepInside (less the bound's rounding).
       auto matters = [&] {
         if (box.empty()) return 1e300;
         const double step = frame_.voxelSizeMm[axis];
@@ -293,8 +302,8 @@ geometry::Box3 DisplacedSurface::displacedBox(const geometry::Box3& keepInside) 
         const double centre = side ? frame_.centreMm(voxel::lastCentreAtOrBelow(fixed) + 1, axis)
                                    : frame_.centreMm(voxel::firstCentreAtOrAbove(fixed) - 1, axis);
         const double slack = 1e-6 * step;  // for rounding between mm and the lattice
-        return side ? std::min(-face, std::max(-centre + slack, -keepInside.hi[axis]))
-                    : std::min(face, std::max(centre + slack, keepInside.lo[axis]));
+        return side ? std::min(-face, std::max(-centre + slack, -inside.hi[axis]))
+                    : std::min(face, std::max(centre + slack, inside.lo[axis]));
       };
       std::size_t next = 0, inTriangle = 0;
       patches.clear();

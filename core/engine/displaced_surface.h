@@ -38,8 +38,8 @@ class DisplacedSurface {
   // whole surface (the box here, the support map), which can take seconds.
   DisplacedSurface(tessellate::SurfacePhase& phase, const voxel::VoxelFrame& frame, const CancelToken* cancel = nullptr);
 
-  // Where the displaced surface can be (mm): the base surface's box grown
-  // by the bound. Costs nothing.
+  // Where the displaced surface can be (mm): each base triangle's box
+  // moved by its motion box (SurfacePhase::triangleMotion). Costs nothing.
   geometry::Box3 reach() const;
   // The box of the displaced surface itself (mm), so slice counts and
   // build-volume checks match what is printed rather than the conservative
@@ -47,9 +47,10 @@ class DisplacedSurface {
   // to find it. A face is exact where that matters: patches that could push
   // it out only short of the next voxel centre, and not out of
   // `keepInside`, are left alone, so the box has the same voxel centres
-  // as the exact one and leaves `keepInside` iff the exact one does. (A
-  // flat part whose relief touches its bound all over, such as the
-  // MagicPostcard's border, would otherwise displace its whole face.)
+  // as the exact one and leaves `keepInside` iff the exact one does, by
+  // more than the bound's own rounding (2e-6 of it). (A flat part whose
+  // relief touches its bound all over, such as the MagicPostcard's border,
+  // would otherwise displace its whole face.)
   geometry::Box3 displacedBox(const geometry::Box3& keepInside) const;
 
   // The displaced micro triangles that can cut layers [first, last], one
@@ -66,7 +67,7 @@ class DisplacedSurface {
 
   // The displaced micro triangles in printer mm, a batch at a time,
   // independent of the stream, of every patch whose reach (its base box
-  // grown by the bound) `mayMatter` accepts. Patches come from the highest
+  // moved by its triangle's motion box) `mayMatter` accepts. Patches come from the highest
   // down, and `mayMatter` is asked just before each is displaced, so a
   // caller that only needs what is visible from above (the support map)
   // can skip patches already covered by what it has seen. Its answer for
@@ -124,7 +125,7 @@ class DisplacedSurface {
   void displacePatches(std::span<const tessellate::Patch> patches,
                        std::vector<std::vector<std::array<glm::dvec3, 3>>>& out) const;
   // Where what lies in `base` (of base triangle t) can be displaced to:
-  // the box grown by t's bound, and the layers that box can cut.
+  // the box moved by t's motion box, and the layers that box can cut.
   geometry::Box3 reachOf(std::uint32_t t, geometry::Box3 base) const;
   std::pair<int, int> reachableLayers(std::uint32_t t, const geometry::Box3& base) const;
   // Displaces the patches `next` appends (false: no more), a bounded batch

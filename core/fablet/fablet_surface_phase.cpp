@@ -28,20 +28,40 @@ FabletSurfacePhase::FabletSurfacePhase(std::shared_ptr<const tessellate::Surface
       microEdge_(microEdge) {
   const std::size_t T = frames_->triangleCount();
   const double user = userBound.value_or(std::numeric_limits<double>::infinity());
-  std::vector<double> own =
-      interval ? inferBounds(*interval) : std::vector<double>(T, std::numeric_limits<double>::infinity());
+  constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+  geometry::Box3 anywhere;
+  anywhere.extend(glm::dvec3(-kUnbounded));
+  anywhere.extend(glm::dvec3(kUnbounded));
+  std::vector<double> own(T, kUnbounded);
+  std::vector<geometry::Box3> ownMotion(T, anywhere);
+  if (interval) inferMotions(*interval, own, ownMotion);
   inferred_ = T ? *std::max_element(own.begin(), own.end()) : 0.0;
   bound_ = std::min(inferred_, user);
-  // Each triangle's bound covers the owners of its edge and corner points:
-  // the largest own bound around each of its corners.
+  // Each triangle's bound and box cover the owners of its edge and corner
+  // points: the largest own bound, and the boxes, around each of its
+  // corners.
   std::vector<double> around(frames_->mesh().positions.size(), 0.0);
+  std::vector<geometry::Box3> aroundMotion(around.size());
   for (std::uint32_t t = 0; t < T; ++t)
-    for (int c = 0; c < 3; ++c) around[frames_->point(t, c)] = std::max(around[frames_->point(t, c)], own[t]);
+    for (int c = 0; c < 3; ++c) {
+      around[frames_->point(t, c)] = std::max(around[frames_->point(t, c)], own[t]);
+      aroundMotion[frames_->point(t, c)].extend(ownMotion[t]);
+    }
   triangleBounds_.resize(T);
+  triangleMotions_.resize(T);
   for (std::uint32_t t = 0; t < T; ++t) {
     double b = 0;
-    for (int c = 0; c < 3; ++c) b = std::max(b, around[frames_->point(t, c)]);
+    geometry::Box3 motion;
+    motion.extend(glm::dvec3(0.0));
+    for (int c = 0; c < 3; ++c) {
+      b = std::max(b, around[frames_->point(t, c)]);
+      motion.extend(aroundMotion[frames_->point(t, c)]);
+    }
     triangleBounds_[t] = std::min(b, bound_);
+    // Displacements are shortened to the bound (a user's may be smaller).
+    motion.lo = glm::max(motion.lo, glm::dvec3(-triangleBounds_[t]));
+    motion.hi = glm::min(motion.hi, glm::dvec3(triangleBounds_[t]));
+    triangleMotions_[t] = motion;
   }
   if (!std::isfinite(bound_)) {
     const auto& why = fablet.reflection.at("interval_surface_unavailable");
@@ -53,10 +73,10 @@ FabletSurfacePhase::FabletSurfacePhase(std::shared_ptr<const tessellate::Surface
   }
 }
 
-std::vector<double> FabletSurfacePhase::inferBounds(Kernel& interval) const {
+void FabletSurfacePhase::inferMotions(Kernel& interval, std::vector<double>& bounds,
+                                      std::vector<geometry::Box3>& motions) const {
   const std::uint32_t stride = records_.stride();
   const std::size_t T = frames_->triangleCount();
-  std::vector<double> bounds(T);
   for (std::size_t first = 0; first < T; first += interval.capacity()) {
     const std::size_t count = std::min(interval.capacity(), T - first);
     auto items = interval.words("items");
@@ -68,16 +88,23 @@ std::vector<double> FabletSurfacePhase::inferBounds(Kernel& interval) const {
     const auto out = interval.words("output");
     for (std::size_t k = 0; k < count; ++k) {
       double squared = 0;
+      geometry::Box3& motion = motions[first + k];
       for (int a = 0; a < 3; ++a) {
         const double lo = std::bit_cast<float>(out[k * 6 + a]), hi = std::bit_cast<float>(out[k * 6 + 3 + a]);
-        squared += std::isnan(lo) || std::isnan(hi) ? std::numeric_limits<double>::infinity()
-                                                    : std::max(lo * lo, hi * hi);
+        if (std::isnan(lo) || std::isnan(hi)) {
+          squared = std::numeric_limits<double>::infinity();
+          continue;  // the axis stays unbounded
+        }
+        squared += std::max(lo * lo, hi * hi);
+        // Bounds come from float arithmetic: keep a relative float ulp of
+        // slack.
+        const double slack = 1e-6 * std::max(std::abs(lo), std::abs(hi));
+        motion.lo[a] = lo - slack;
+        motion.hi[a] = hi + slack;
       }
-      // Bounds come from float arithmetic: keep a relative float ulp of slack.
       bounds[first + k] = std::sqrt(squared) * (1.0 + 1e-6);
     }
   }
-  return bounds;
 }
 
 template <class Visit>
@@ -96,14 +123,15 @@ void FabletSurfacePhase::run(std::span<const tessellate::SurfacePoint> points, V
       const tessellate::SurfacePoint& p = points[first + k];
       const int integerCorner = int(std::max_element(&p.weights[0], &p.weights[0] + 3) - &p.weights[0]);
       std::uint32_t* record = items.data() + k * lanes * stride;
-      records_.write(p.triangle, p.weights, integerCorner, record);
-      if (!quads_) return;
+      if (!quads_) {
+        records_.write(p.triangle, std::span(&p.weights, 1), integerCorner, record);
+        return;
+      }
       const double s1 = microEdge_ / std::max(glm::length(frames_->corner(p.triangle, 1) - frames_->corner(p.triangle, 0)), 1e-12);
       const double s2 = microEdge_ / std::max(glm::length(frames_->corner(p.triangle, 2) - frames_->corner(p.triangle, 0)), 1e-12);
       const glm::dvec3 d1(-s1, s1, 0.0), d2(-s2, 0.0, s2);
-      records_.write(p.triangle, p.weights + d1, integerCorner, record + stride);
-      records_.write(p.triangle, p.weights + d2, integerCorner, record + 2 * stride);
-      records_.write(p.triangle, p.weights + d1 + d2, integerCorner, record + 3 * stride);
+      const glm::dvec3 quad[4] = {p.weights, p.weights + d1, p.weights + d2, p.weights + d1 + d2};
+      records_.write(p.triangle, quad, integerCorner, record);
     });
     surface_->run(static_cast<std::uint32_t>(count * lanes));
     const auto result = surface_->words("output");

@@ -33,6 +33,7 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
   const tessellate::SurfaceFrames& frames() const override { return *frames_; }
   double bound() const override { return bound_; }
   double triangleBound(std::uint32_t t) const override { return triangleBounds_[t]; }
+  geometry::Box3 triangleMotion(std::uint32_t t) const override { return triangleMotions_[t]; }
   double microEdge() const override { return microEdge_; }
   // Throws an InputError naming the object and the point when the fablet
   // returns a displacement that is not a finite number.
@@ -49,9 +50,10 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
   std::size_t bytes() const { return surface_->bytes(); }
 
  private:
-  // The interval kernel's bound of each base triangle's displacement
-  // (infinity where it has none).
-  std::vector<double> inferBounds(Kernel& interval) const;
+  // The interval kernel's bound of each base triangle's displacement, and
+  // its box (`bounds` and `motions` come unbounded; an axis the kernel
+  // cannot bound stays so).
+  void inferMotions(Kernel& interval, std::vector<double>& bounds, std::vector<geometry::Box3>& motions) const;
   // Runs the kernel on `points` a dispatch at a time; visit(i, record)
   // sees point i's output record.
   template <class Visit>
@@ -67,6 +69,7 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
   double inferred_;
   double bound_;
   std::vector<double> triangleBounds_;
+  std::vector<geometry::Box3> triangleMotions_;
 };
 
 }  // namespace openfab::fablet

@@ -52,16 +52,16 @@ SurfaceRecords::SurfaceRecords(const openfl::CompiledFablet& fablet, const tesse
       attributes_.push_back({&meshAttribute(mesh, in.at("name"), in.at("type"), where), in.at("offset_words")});
 }
 
-void SurfaceRecords::write(std::uint32_t t, const glm::dvec3& weights, int integerCorner, std::uint32_t* r) const {
-  const glm::dvec3 pos = frames_.position({t, weights});
-  const glm::vec3 n = frames_.normal({t, weights});
+void SurfaceRecords::write(std::uint32_t t, std::span<const glm::dvec3> weights, int integerCorner,
+                           std::uint32_t* records) const {
+  const glm::dvec3 corner[3] = {frames_.corner(t, 0), frames_.corner(t, 1), frames_.corner(t, 2)};
+  const glm::vec3 normal[3] = {frames_.cornerNormal(t, 0), frames_.cornerNormal(t, 1), frames_.cornerNormal(t, 2)};
   glm::vec2 uv[3] = {};
   if (uv_)
     for (int c = 0; c < 3; ++c) uv[c] = {value(uv_->corner(t, c)[0]), value(uv_->corner(t, c)[1])};
-  const glm::vec2 tex = uv[0] * float(weights[0]) + uv[1] * float(weights[1]) + uv[2] * float(weights[2]);
   // dP/du and dP/dv from the triangle's texture parametrisation.
-  const glm::vec3 e1 = glm::vec3(frames_.corner(t, 1) - frames_.corner(t, 0));
-  const glm::vec3 e2 = glm::vec3(frames_.corner(t, 2) - frames_.corner(t, 0));
+  const glm::vec3 e1 = glm::vec3(corner[1] - corner[0]);
+  const glm::vec3 e2 = glm::vec3(corner[2] - corner[0]);
   const glm::vec2 d1 = uv[1] - uv[0], d2 = uv[2] - uv[0];
   const float det = d1.x * d2.y - d2.x * d1.y;
   glm::vec3 dPdu(0.0f), dPdv(0.0f);
@@ -69,18 +69,28 @@ void SurfaceRecords::write(std::uint32_t t, const glm::dvec3& weights, int integ
     dPdu = (e1 * d2.y - e2 * d1.y) / det;
     dPdv = (e2 * d1.x - e1 * d2.x) / det;
   }
-  const float builtin[kBuiltinWords] = {float(pos.x), float(pos.y), float(pos.z), n.x, n.y, n.z, tex.x, tex.y,
-                                        dPdu.x, dPdu.y, dPdu.z, dPdv.x, dPdv.y, dPdv.z};
-  for (std::uint32_t k = 0; k < kBuiltinWords; ++k) r[k] = bits(builtin[k]);
-  for (const Attribute& a : attributes_) {
-    std::uint32_t* out = r + a.offsetWords;
-    for (int k = 0; k < a.values->components; ++k) {
-      if (a.values->integer) {
-        out[k] = a.values->corner(t, integerCorner)[k];
-      } else {
-        float sum = 0;
-        for (int c = 0; c < 3; ++c) sum += float(weights[c]) * value(a.values->corner(t, c)[k]);
-        out[k] = bits(sum);
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const glm::dvec3& w = weights[i];
+    std::uint32_t* r = records + i * stride_;
+    // As SurfaceFrames::position and ::normal compute them, term by term.
+    const glm::dvec3 pos = corner[0] * w[0] + corner[1] * w[1] + corner[2] * w[2];
+    glm::vec3 n = normal[0] * float(w[0]) + normal[1] * float(w[1]) + normal[2] * float(w[2]);
+    const float length = glm::length(n);
+    n = length > 0 ? n / length : normal[0];
+    const glm::vec2 tex = uv[0] * float(w[0]) + uv[1] * float(w[1]) + uv[2] * float(w[2]);
+    const float builtin[kBuiltinWords] = {float(pos.x), float(pos.y), float(pos.z), n.x,     n.y,     n.z,     tex.x,
+                                          tex.y,        dPdu.x,       dPdu.y,       dPdu.z, dPdv.x, dPdv.y, dPdv.z};
+    for (std::uint32_t k = 0; k < kBuiltinWords; ++k) r[k] = bits(builtin[k]);
+    for (const Attribute& a : attributes_) {
+      std::uint32_t* out = r + a.offsetWords;
+      for (int k = 0; k < a.values->components; ++k) {
+        if (a.values->integer) {
+          out[k] = a.values->corner(t, integerCorner)[k];
+        } else {
+          float sum = 0;
+          for (int c = 0; c < 3; ++c) sum += float(w[c]) * value(a.values->corner(t, c)[k]);
+          out[k] = bits(sum);
+        }
       }
     }
   }
@@ -93,7 +103,7 @@ void SurfaceRecords::writeBounds(std::uint32_t t, std::uint32_t* lo, std::uint32
   for (int c = 0; c < 3; ++c) {
     glm::dvec3 w(0.0);
     w[c] = 1.0;
-    write(t, w, c, corner.data() + std::size_t(c) * stride_);
+    write(t, std::span(&w, 1), c, corner.data() + std::size_t(c) * stride_);
   }
   std::vector<bool> integer(stride_, false);
   for (const Attribute& a : attributes_)

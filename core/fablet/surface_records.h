@@ -5,6 +5,7 @@
 // micro vertices, the nearest-attribute corners and the interval bounds all
 // feed the kernel through here.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,15 @@ class SurfaceRecords {
 
   std::uint32_t stride() const { return stride_; }
 
-  // The record of the point at `weights` of triangle t's corners (weights
-  // outside [0, 1] extrapolate, for the helper lanes of a derivative
-  // quad). Floats interpolate; integers, which cannot, take the corner
-  // `integerCorner`.
-  void write(std::uint32_t t, const glm::dvec3& weights, int integerCorner, std::uint32_t* record) const;
+  // The records of the points at `weights` of triangle t's corners, one
+  // after another from `records` (weights outside [0, 1] extrapolate, for
+  // the helper lanes of a derivative quad). Floats interpolate; integers,
+  // which cannot, take the corner `integerCorner`. The points of one
+  // triangle go together because what the triangle gives all of them (its
+  // corners, normals and uvs, dP/du and dP/dv) is then looked up once: as
+  // quads, the surface phase writes four records a point, and per record
+  // those lookups were a fifth of the MagicPostcard's time.
+  void write(std::uint32_t t, std::span<const glm::dvec3> weights, int integerCorner, std::uint32_t* records) const;
 
   // The interval kernel's input for the whole of triangle t: the lowest and
   // the highest value each field takes over it.

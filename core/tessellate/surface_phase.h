@@ -34,6 +34,15 @@ class SurfacePhase {
   // stays where it is: t's micro geometry is t itself.
   virtual double triangleBound(std::uint32_t t) const = 0;
 
+  // A box holding the displacement of every micro vertex of base triangle
+  // t (mm, axis by axis), as triangleBound covers t's edge and corner
+  // points: within triangleBound(t) on each axis, and tighter where the
+  // interval kernel tells the axes apart (a face displaced along its
+  // normal moves along that alone, so the MagicPostcard's back face
+  // reaches neither sideways nor up). It holds the zero vector, so a
+  // displacement shortened to the bound stays inside.
+  virtual geometry::Box3 triangleMotion(std::uint32_t t) const = 0;
+
   // The micropolygon edge length the phase evaluates for (its derivative
   // quads span one micropolygon, which sets texture filter widths).
   virtual double microEdge() const = 0;

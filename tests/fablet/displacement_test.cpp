@@ -303,11 +303,9 @@ std::tuple<int, int, int, int, int, int> voxelBounds(const geometry::Box3& box, 
   return {b.colLo, b.colHi, b.rowLo, b.rowHi, b.layerLo, b.layerHi};
 }
 
-TEST(Displacement, TheDisplacedBoxHasTheVoxelsOfAllTheMicroGeometry) {
-  // A MagicPostcard whose back relief reaches its bound all over the
-  // border and touches the build plate, and a bumpy sphere: the box pass
-  // skips patches that cannot move a face across a voxel centre, yet its
-  // voxel bounds are those of every displaced micro triangle.
+// A MagicPostcard whose back relief reaches its bound all over the border
+// and touches the build plate.
+world::FabWorld postcardOnThePlate() {
   world::FabWorld card = testing::emptyWorld(100, 0.1, {40, 40, 10});
   card.textures.push_back({"spot", kSamples + "/meshes/spot_texture.png", 1024, 1024, 3});
   geometry::TriangleMesh mesh = testing::boxMesh({0, 0, 0}, {20, 20, 1.5});
@@ -322,10 +320,37 @@ TEST(Displacement, TheDisplacedBoxHasTheVoxelsOfAllTheMicroGeometry) {
                                    {"fg", "spot"}, {"bg", "spot"}, {"white", "a"}, {"black", "b"}},
                                   std::nullopt};
   card.addObject(o);
+  return card;
+}
+
+// Counts the micro vertices a surface phase displaces.
+class CountingPhase final : public tessellate::SurfacePhase {
+ public:
+  explicit CountingPhase(tessellate::SurfacePhase& phase) : phase_(phase) {}
+  const tessellate::SurfaceFrames& frames() const override { return phase_.frames(); }
+  double bound() const override { return phase_.bound(); }
+  double triangleBound(std::uint32_t t) const override { return phase_.triangleBound(t); }
+  geometry::Box3 triangleMotion(std::uint32_t t) const override { return phase_.triangleMotion(t); }
+  double microEdge() const override { return phase_.microEdge(); }
+  void displace(std::span<const tessellate::SurfacePoint> points, std::span<glm::dvec3> out) override {
+    displaced += points.size();
+    phase_.displace(points, out);
+  }
+  std::size_t displaced = 0;
+
+ private:
+  tessellate::SurfacePhase& phase_;
+};
+
+TEST(Displacement, TheDisplacedBoxHasTheVoxelsOfAllTheMicroGeometry) {
+  // The postcard on the plate and a bumpy sphere: the box pass skips
+  // patches that cannot move a face across a voxel centre, yet its voxel
+  // bounds are those of every displaced micro triangle.
+  const world::FabWorld card = postcardOnThePlate();
   world::FabWorld bumpy = testing::emptyWorld(150, 25.4 / 150, {40, 40, 40});
   bumpy.addObject(fabletObject(bumpy, "ball", "icosphere.obj", 10, {20, 20, 20}, "Bumps.ofl",
                                {{"body", "a"}, {"height", 0.6}, {"period", 3.0}}));
-  for (const world::FabWorld* w : {&card, &bumpy}) {
+  for (const world::FabWorld* w : {&card, static_cast<const world::FabWorld*>(&bumpy)}) {
     const auto placed = engine::placeObjects(*w, engine::frameOf(w->printer), runtime()->stageFactory());
     ASSERT_EQ(placed.size(), 1u);
     ASSERT_TRUE(placed[0].displaced);
@@ -338,6 +363,25 @@ TEST(Displacement, TheDisplacedBoxHasTheVoxelsOfAllTheMicroGeometry) {
     EXPECT_EQ(voxelBounds(placed[0].box, *w), voxelBounds(all, *w)) << w->objects[0].name;
   }
   EXPECT_NEAR(engine::placeObjects(card, engine::frameOf(card.printer), runtime()->stageFactory())[0].box.lo.z, 0.0, 1e-6);
+}
+
+TEST(Displacement, APartOnThePlateByItsWholeBoundIsNotDisplacedAllOverToFindItsBox) {
+  // The postcard's border reaches the plate by exactly the bound, which
+  // the interval kernel infers with a millionth of slack: every patch of
+  // the back face can reach that far below the plate, yet only those near
+  // the box's faces need displacing to find it.
+  const world::FabWorld card = postcardOnThePlate();
+  auto stage = runtime()->makeStage(card, card.objects[0], {});
+  CountingPhase counting(*stage->surfacePhase());
+  const std::size_t all = everyMicroPoint(counting).size();
+  geometry::Box3 volume;
+  volume.extend(glm::dvec3(-4e-8));
+  volume.extend(glm::dvec3(40, 40, 10) + 4e-8);
+  const geometry::Box3 box =
+      engine::DisplacedSurface(counting, engine::frameOf(card.printer)).displacedBox(volume);
+  EXPECT_NEAR(box.lo.z, 0.0, 1e-6);
+  EXPECT_GT(counting.displaced, 0u);
+  EXPECT_LT(counting.displaced, all / 3) << "of " << all;
 }
 
 TEST(Displacement, AnInsectInsideItsAmberSkipsTheExactBoxPass) {
