@@ -87,7 +87,6 @@ void DisplacedNearest::coverHeights(float lo, float hi) {
   }
   windowIds_.clear();
   windowPatches_.clear();
-  windowReach_.clear();
   std::vector<glm::vec3> corners;
   std::vector<std::array<std::uint32_t, 3>> flat;
   std::vector<tessellate::Patch> patches;
@@ -106,10 +105,6 @@ void DisplacedNearest::coverHeights(float lo, float hi) {
       flat.push_back({i, i + 1, i + 2});
       windowIds_.push_back(firstPatch_[t] + k);
       windowPatches_.push_back(patches[k]);
-      const geometry::Box3 motion = phase_.triangleMotion(t);
-      windowReach_.push_back({glm::min(glm::min(f[0], f[1]), f[2]) + glm::vec3(motion.lo),
-                              glm::max(glm::max(f[0], f[1]), f[2]) + glm::vec3(motion.hi),
-                              withSlack(static_cast<float>(phase_.triangleBound(t)))});
     }
   }
   if (numbering) {
@@ -118,7 +113,6 @@ void DisplacedNearest::coverHeights(float lo, float hi) {
   }
   windowIds_.shrink_to_fit();
   windowPatches_.shrink_to_fit();
-  windowReach_.shrink_to_fit();
   flat_ = std::make_unique<NearestSurface>(std::move(corners), std::move(flat));
   windowLo_ = lo, windowHi_ = hi;
 }
@@ -150,84 +144,44 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   //    d(p) + R <= d(c) + 2R of c, and its flat patch within b more; and
   //    d(c) <= d_flat(c) + b. So every flat patch within d_flat(c) + 2R + 2b,
   //    and, for voxels within the band, within B + R + b.
-  //    Each candidate also gets a lower bound of its displaced distance
-  //    from its reach box (the flat patch's box moved by its triangle's
-  //    motion box): a relief that only sinks (the MagicPostcard's back
-  //    face) cannot come nearer sideways or from below.
   std::vector<std::vector<NearestSurface::Candidate>> flat(made.size());
-  std::vector<std::vector<float>> lower(made.size());
-  std::vector<std::uint32_t> seed(made.size(), ~0u);
   grid_.forRows(made, [&](std::size_t k, float& bound) {
     const glm::vec3 c = grid_.cellCentre(made[k]);
     const float d = bound <= reach_ ? flat_->query(c, withSlack(bound)).distance
                                     : flat_->queryWithin(c, withSlack(reach_)).distance;
     bound = d;
     if (std::isfinite(d)) flat[k] = flat_->collect(c, withSlack(std::min(d + 2 * grid_.cellRadius() + 2 * bound_, reach_)));
-    lower[k].resize(flat[k].size());
-    float nearest = std::numeric_limits<float>::infinity();
-    for (std::size_t i = 0; i < flat[k].size(); ++i) {
-      NearestSurface::Candidate& candidate = flat[k][i];
-      const Reach& r = windowReach_[candidate.triangle];
-      const glm::vec3 gap = glm::max(glm::max(r.lo - c, c - r.hi), glm::vec3(0.0f));
-      candidate.triangle = windowIds_[candidate.triangle];
-      // (The slack covers the box's float rounding, as prismDistance's.)
-      lower[k][i] = std::max(candidate.distance - r.bound, glm::length(gap) * (1.0f - 1e-5f) - 1e-4f);
-      if (lower[k][i] < nearest) nearest = lower[k][i], seed[k] = candidate.triangle;
-    }
+    for (NearestSurface::Candidate& candidate : flat[k]) candidate.triangle = windowIds_[candidate.triangle];
   });
 
-  // 2. The nearest point of each cell's seed, the candidate of the lowest
-  //    bound, bounds the centre's distance D by what is really there (the
-  //    flat lists assume it may be a whole bound farther): a patch whose
-  //    lower bound exceeds D + 2R holds no voxel's nearest point. On the
-  //    MagicPostcard's bottom layer this leaves a fifth of the patches the
-  //    flat lists name.
+  // 2. Displace what the chunk reaches: the new cells' flat lists and
+  //    what the cells made before keep.
+  std::vector<glm::ivec3> cells;
+  cells.reserve(voxels.size());
+  for (const glm::ivec3& v : voxels) cells.push_back(v >> OctantGrid::kCellBits);
+  std::sort(cells.begin(), cells.end(), byRows);
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   std::vector<std::uint32_t> missing;
   auto need = [&](std::uint32_t id) {
     if (lastUsed_[id] == generation_) return;
     lastUsed_[id] = generation_;
     if (!resident_[id]) missing.push_back(id);
   };
-  // Patches this chunk does not need make room before each batch comes
-  // in: evicting only after the whole chunk let a chunk reaching a new
-  // part of the surface hold its flat lists' patches on top of a full
-  // cache (at 12 inches, the Spikes' heap 130 MB above the cap).
-  auto displaceMissing = [&] {
-    std::sort(missing.begin(), missing.end());
-    for (std::size_t i = 0; i < missing.size(); i += kPatchesPerBatch) {
-      evict();
-      displace(std::span(missing).subspan(i, std::min(kPatchesPerBatch, missing.size() - i)));
-    }
-    missing.clear();
-  };
-  for (std::uint32_t id : seed)
-    if (id != ~0u) need(id);
-  displaceMissing();
-  tbb::parallel_for(std::size_t(0), made.size(), [&](std::size_t k) {
-    if (seed[k] == ~0u) return;
-    MicroHit hit;
-    resident_[seed[k]]->search(grid_.cellCentre(made[k]), seed[k], 0.0f, hit);
-    const float limit = withSlack(hit.distance + 2 * grid_.cellRadius());
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < flat[k].size(); ++i)
-      if (lower[k][i] <= limit) flat[k][kept++] = flat[k][i];
-    flat[k].resize(kept);
-  });
-
-  // 3. Displace what the chunk reaches: the new cells' lists and what the
-  //    cells made before keep.
-  std::vector<glm::ivec3> cells;
-  cells.reserve(voxels.size());
-  for (const glm::ivec3& v : voxels) cells.push_back(v >> OctantGrid::kCellBits);
-  std::sort(cells.begin(), cells.end(), byRows);
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   for (const auto& list : flat)
     for (const NearestSurface::Candidate& c : list) need(c.triangle);
   for (const glm::ivec3& cell : cells)
     for (std::uint32_t id : grid_.cell(cell).reach) need(id);
-  displaceMissing();
+  std::sort(missing.begin(), missing.end());
+  // Patches this chunk does not need make room before each batch comes
+  // in: evicting only after the whole chunk let a chunk reaching a new
+  // part of the surface hold its flat lists' patches on top of a full
+  // cache (at 12 inches, the Spikes' heap 130 MB above the cap).
+  for (std::size_t i = 0; i < missing.size(); i += kPatchesPerBatch) {
+    evict();
+    displace(std::span(missing).subspan(i, std::min(kPatchesPerBatch, missing.size() - i)));
+  }
 
-  // 4. Narrow each new cell by the displaced geometry, then its octants.
+  // 3. Narrow each new cell by the displaced geometry, then its octants.
   //    A point within the first step of every voxel settles them all.
   tbb::parallel_for(std::size_t(0), made.size(), [&](std::size_t k) {
     std::vector<NearestSurface::Candidate> list = std::move(flat[k]);
@@ -253,7 +207,7 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
     cell.reach.shrink_to_fit();
   });
 
-  // 5. From here on the chunk needs only what its narrowed lists keep; the
+  // 4. From here on the chunk needs only what its narrowed lists keep; the
   //    rest of the flat candidates may go.
   ++generation_;
   for (const glm::ivec3& cell : cells)
@@ -386,7 +340,6 @@ void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint>
 std::size_t DisplacedNearest::bytes() const {
   return residentBytes_ + grid_.bytes() + (flat_ ? flat_->bytes() : 0) +
          windowPatches_.capacity() * (sizeof(tessellate::Patch) + sizeof(std::uint32_t)) +
-         windowReach_.capacity() * sizeof(Reach) +
          firstPatch_.capacity() * sizeof(std::uint32_t) + baseHeights_.capacity() * sizeof(baseHeights_[0]) +
          resident_.capacity() * sizeof(resident_[0]) + lastUsed_.capacity() * sizeof(lastUsed_[0]);
 }

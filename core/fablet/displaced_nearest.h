@@ -20,15 +20,6 @@
 //     first out, since neighbouring groups and slabs reach mostly the same
 //     patches.
 //
-// The flat lists assume the nearest point may lie a whole bound beyond
-// the flat surface, and a cell's may name hundreds of patches. So each new
-// cell first displaces one of them, its seed (the lowest bound from the
-// cell centre, counting the patch's reach box: its flat box moved by its
-// triangle's motion box, SurfacePhase::triangleMotion); the seed's nearest
-// point bounds the centre's distance by what is really there, and the
-// patches whose bound lies beyond it by more than the cell's diameter are
-// dropped before anything else is displaced.
-//
 // Once a new cell's patches are displaced, its list, then each octant's,
 // is narrowed to the patches that can hold the nearest point of one of
 // their voxels, judged by their displaced geometry
@@ -133,14 +124,6 @@ class DisplacedNearest final : public NearestIndex {
   float windowLo_ = 0, windowHi_ = -1;                     // empty
   std::vector<std::uint32_t> windowIds_;                   // ascending
   std::vector<tessellate::Patch> windowPatches_;           // of windowIds_
-  // Where each window patch's displaced geometry can be: its flat
-  // triangle's box moved by its triangle's motion box, and within its
-  // triangle's bound (with slack) of the flat triangle.
-  struct Reach {
-    glm::vec3 lo, hi;
-    float bound;
-  };
-  std::vector<Reach> windowReach_;
   std::unique_ptr<NearestSurface> flat_;  // their flat triangles, numbered as in windowIds_
   std::vector<std::unique_ptr<PatchGeometry>> resident_;  // per patch, null when not cached
   std::vector<std::uint64_t> lastUsed_;                   // prepare() generation per patch

@@ -17,7 +17,6 @@
 #include "core/fablet/fablet_runtime.h"
 #include "core/geometry/mesh_reader.h"
 #include "core/tessellate/displaced_patches.h"
-#include "core/world/shape_attributes.h"
 #include "core/world/transform.h"
 #include "tests/fablet/fablet_test_support.h"
 #include "tests/support/test_worlds.h"
@@ -274,53 +273,6 @@ TEST(DisplacedNearest, FlatTrianglesAreSearchedAsThemselves) {
       ASSERT_GE(d, e - 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
       ASSERT_LE(d, e + 0.25f * 0.4f + 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y << "," << v.z;
     }
-  }
-}
-
-TEST(DisplacedNearest, TheBottomLayerUnderASinkingReliefSkipsPatchesThatCannotReachIt) {
-  // A 12 mm MagicPostcard 1 mm above the plate, whose back face sinks by
-  // up to its 1 mm bound (all of it in the border). Every patch lies
-  // within the flat lists' reach of the bottom layer (824 of 824 were
-  // displaced), but the seeds' points bound each cell's distance by what
-  // is there, and the back face's motion box (down, never sideways) bounds
-  // the rest: 568 are.
-  world::FabWorld w = testing::emptyWorld(254, 0.1, {30, 30, 10});
-  w.textures.push_back({"spot", kSamples + "/meshes/spot_texture.png", 1024, 1024, 3});
-  geometry::TriangleMesh card = testing::boxMesh({0, 0, 0}, {12, 12, 1.5});
-  world::applyAttributeRules(nlohmann::json::parse(R"({"uv": {"project": "xy"},
-      "face": {"by_normal": [[0, 0, 1], [0, 0, -1]], "otherwise": 2}})"), "card", card);
-  world::Object o;
-  o.name = "postcard";
-  o.shape = w.addShape("card", std::move(card));
-  o.transform = world::composeTransform(glm::dvec3(1), glm::dvec3(0), {5, 5, 1});
-  o.fablet = world::FabletBinding{kSamples + "/fablets/MagicPostcard.ofl",
-                                  {{"border", {0.05, 0.05}}, {"textureDepth", 0.3}, {"maxThickness", 1.0},
-                                   {"fg", "spot"}, {"bg", "spot"}, {"white", "a"}, {"black", "b"}},
-                                  std::nullopt};
-  w.addObject(o);
-  auto stage = runtime()->makeStage(w, w.objects[0], {});
-  tessellate::SurfacePhase& phase = *stage->surfacePhase();
-  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
-  std::vector<glm::ivec3> layer;
-  for (int y = 50; y < 170; ++y)
-    for (int x = 50; x < 170; ++x) layer.push_back({x, y, 0});
-  DisplacedNearest nearest(phase, frame);
-  nearest.prepare(layer);
-  EXPECT_LT(nearest.patchesDisplaced(), nearest.patchesHeld() * 3 / 4) << "of " << nearest.patchesHeld();
-  // And the answers are still the nearest points, to within the tolerance.
-  const auto tris = allMicroTriangles(phase);
-  std::vector<glm::ivec3> probes;
-  for (std::size_t i = 0; i < layer.size(); i += 31) probes.push_back(layer[i]);
-  std::vector<float> expected(probes.size());
-  tbb::parallel_for(std::size_t(0), probes.size(), [&](std::size_t i) {
-    const glm::ivec3& v = probes[i];
-    expected[i] = bruteForce(tris, glm::vec3(frame.centreMm(v.x, 0), frame.centreMm(v.y, 1), frame.centreMm(v.z, 2)));
-  });
-  for (std::size_t i = 0; i < probes.size(); ++i) {
-    const glm::ivec3& v = probes[i];
-    const float e = expected[i], d = nearest.query(v).distance;
-    ASSERT_GE(d, e - 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y;
-    ASSERT_LE(d, e + 0.25f * 0.1f + 1e-4f * (1 + e)) << "voxel " << v.x << "," << v.y;
   }
 }
 
