@@ -67,10 +67,10 @@ class DisplacedSurface {
 
   // The displaced micro triangles in printer mm, a batch at a time,
   // independent of the stream, of every patch whose reach (its base box
-  // moved by its triangle's motion box) `mayMatter` accepts. Patches come from the highest
-  // down, and `mayMatter` is asked just before each is displaced, so a
-  // caller that only needs what is visible from above (the support map)
-  // can skip patches already covered by what it has seen. Its answer for
+  // moved by its triangle's motion box) `mayMatter` accepts. Patches come
+  // from the highest down, and `mayMatter` is asked just before each is
+  // displaced, so a caller that only needs what is visible from above (the
+  // support map) can skip patches already covered by what it has seen. Its answer for
   // a box may only turn from true to false, as it is asked first for the
   // whole surface and for each base triangle.
   using TriangleBatch = std::span<const std::array<glm::dvec3, 3>>;

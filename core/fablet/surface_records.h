@@ -33,8 +33,8 @@ class SurfaceRecords {
   // which cannot, take the corner `integerCorner`. The points of one
   // triangle go together because what the triangle gives all of them (its
   // corners, normals and uvs, dP/du and dP/dv) is then looked up once: as
-  // quads, the surface phase writes four records a point, and per record
-  // those lookups were a fifth of the MagicPostcard's time.
+  // quads, the surface phase writes four records a point (the records
+  // were 18 % of the MagicPostcard's time, then 13 %).
   void write(std::uint32_t t, std::span<const glm::dvec3> weights, int integerCorner, std::uint32_t* records) const;
 
   // The interval kernel's input for the whole of triangle t: the lowest and

@@ -189,6 +189,14 @@ TEST(Displacement, TheIntervalBoundContainsEverySampledDisplacement) {
   EXPECT_GT(largest, 0.75);  // the bumps reach nearly their full height somewhere
   // Sound but not loose: the normal's components are bounded separately.
   EXPECT_LE(bound, 0.8 * std::sqrt(3.0) * 1.01);
+  // Each displacement lies in the motion box of the triangle that names
+  // its point, axis by axis.
+  int outside = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const geometry::Box3 m = phase->triangleMotion(points[i].triangle);
+    for (int a = 0; a < 3; ++a) outside += d[i][a] < m.lo[a] || d[i][a] > m.hi[a];
+  }
+  EXPECT_EQ(outside, 0);
 }
 
 TEST(Displacement, AnUnboundableSurfaceNeedsTheUsersBound) {
@@ -374,6 +382,19 @@ TEST(Displacement, APartOnThePlateByItsWholeBoundIsNotDisplacedAllOverToFindItsB
   auto stage = runtime()->makeStage(card, card.objects[0], {});
   CountingPhase counting(*stage->surfacePhase());
   const std::size_t all = everyMicroPoint(counting).size();
+  // The back face moves down by up to its 1 mm, never sideways or up.
+  int back = 0;
+  for (std::uint32_t t = 0; t < counting.frames().triangleCount(); ++t) {
+    if (counting.frames().corner(t, 0).z != 1.0 || counting.frames().corner(t, 1).z != 1.0 ||
+        counting.frames().corner(t, 2).z != 1.0)
+      continue;
+    ++back;
+    const geometry::Box3 m = counting.triangleMotion(t);
+    EXPECT_NEAR(m.lo.z, -1.0, 1e-5);
+    EXPECT_LE(m.hi.z, 1e-5);
+    for (int a = 0; a < 2; ++a) EXPECT_LE(std::max(-m.lo[a], m.hi[a]), 1e-5);
+  }
+  EXPECT_EQ(back, 2);
   geometry::Box3 volume;
   volume.extend(glm::dvec3(-4e-8));
   volume.extend(glm::dvec3(40, 40, 10) + 4e-8);
