@@ -39,7 +39,8 @@ FabletSurfacePhase::FabletSurfacePhase(std::shared_ptr<const tessellate::Surface
   bound_ = std::min(inferred_, user);
   // Each triangle's bound and box cover the owners of its edge and corner
   // points: the largest own bound, and the boxes, around each of its
-  // corners.
+  // corners. The bound is not the box's longest vector: boxes of different
+  // triangles joined hold vectors longer than any of them can move by.
   std::vector<double> around(frames_->mesh().positions.size(), 0.0);
   std::vector<geometry::Box3> aroundMotion(around.size());
   for (std::uint32_t t = 0; t < T; ++t)

@@ -313,23 +313,7 @@ std::tuple<int, int, int, int, int, int> voxelBounds(const geometry::Box3& box, 
 
 // A MagicPostcard whose back relief reaches its bound all over the border
 // and touches the build plate.
-world::FabWorld postcardOnThePlate() {
-  world::FabWorld card = testing::emptyWorld(100, 0.1, {40, 40, 10});
-  card.textures.push_back({"spot", kSamples + "/meshes/spot_texture.png", 1024, 1024, 3});
-  geometry::TriangleMesh mesh = testing::boxMesh({0, 0, 0}, {20, 20, 1.5});
-  world::applyAttributeRules(nlohmann::json::parse(R"({"uv": {"project": "xy"},
-      "face": {"by_normal": [[0, 0, 1], [0, 0, -1]], "otherwise": 2}})"), "card", mesh);
-  world::Object o;
-  o.name = "postcard";
-  o.shape = card.addShape("card", std::move(mesh));
-  o.transform = world::composeTransform(glm::dvec3(1), glm::dvec3(0), {5, 5, 1});
-  o.fablet = world::FabletBinding{kSamples + "/fablets/MagicPostcard.ofl",
-                                  {{"border", {0.05, 0.05}}, {"textureDepth", 0.3}, {"maxThickness", 1.0},
-                                   {"fg", "spot"}, {"bg", "spot"}, {"white", "a"}, {"black", "b"}},
-                                  std::nullopt};
-  card.addObject(o);
-  return card;
-}
+world::FabWorld postcardOnThePlate() { return test::postcardWorld(1.5); }
 
 // Counts the micro vertices a surface phase displaces.
 class CountingPhase final : public tessellate::SurfacePhase {

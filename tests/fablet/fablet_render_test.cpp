@@ -30,26 +30,7 @@ using test::runtime;
 const std::string kSamples = OPENFAB_SAMPLES;
 
 // A 20 x 20 x 2 mm card at 100 DPI, 0.1 mm layers: 79 x 79 x 20 voxels.
-world::FabWorld postcardWorld() {
-  world::FabWorld w = testing::emptyWorld(100, 0.1, {40, 40, 10});
-  w.textures.push_back({"spot", kSamples + "/meshes/spot_texture.png", 1024, 1024, 3});
-  geometry::TriangleMesh card = testing::boxMesh({0, 0, 0}, {20, 20, 2});
-  world::applyAttributeRules(nlohmann::json::parse(R"({"uv": {"project": "xy"},
-      "face": {"by_normal": [[0, 0, 1], [0, 0, -1]], "otherwise": 2}})"),
-                             "card", card);
-  world::Object o;
-  o.name = "postcard";
-  o.shape = w.addShape("card", std::move(card));
-  // 1 mm above the plate: the back face's relief grows downwards.
-  o.transform = world::composeTransform(glm::dvec3(1), glm::dvec3(0), {5, 5, 1});
-  o.fablet = world::FabletBinding{
-      kSamples + "/fablets/MagicPostcard.ofl",
-      {{"border", {0.05, 0.05}}, {"textureDepth", 0.3}, {"maxThickness", 1.0}, {"fg", "spot"}, {"bg", "spot"},
-       {"white", "a"}, {"black", "b"}},
-      std::nullopt};
-  w.addObject(o);
-  return w;
-}
+world::FabWorld postcardWorld() { return test::postcardWorld(2.0); }
 
 // The postcard's texture uniform `name` as the C++ reference samples it.
 struct ReferenceTexture {

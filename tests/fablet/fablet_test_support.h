@@ -8,8 +8,12 @@
 #include <memory>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/engine/render.h"
 #include "core/fablet/fablet_runtime.h"
+#include "core/world/shape_attributes.h"
+#include "core/world/transform.h"
 #include "tests/support/test_worlds.h"
 
 namespace openfab::fablet::test {
@@ -58,6 +62,30 @@ inline std::filesystem::path writeFablet(const std::string& file, const std::str
   std::filesystem::create_directories(dir);
   std::ofstream(dir / file) << source;
   return dir / file;
+}
+
+// A 20 x 20 mm MagicPostcard `thicknessMm` thick at 100 DPI, 0.1 mm
+// layers, 1 mm above the plate: the back face's relief grows downwards by
+// up to its 1 mm bound, all of it in the border, which touches the plate.
+inline world::FabWorld postcardWorld(double thicknessMm) {
+  const std::string samples = OPENFAB_SAMPLES;
+  world::FabWorld w = testing::emptyWorld(100, 0.1, {40, 40, 10});
+  w.textures.push_back({"spot", samples + "/meshes/spot_texture.png", 1024, 1024, 3});
+  geometry::TriangleMesh card = testing::boxMesh({0, 0, 0}, {20, 20, thicknessMm});
+  world::applyAttributeRules(nlohmann::json::parse(R"({"uv": {"project": "xy"},
+      "face": {"by_normal": [[0, 0, 1], [0, 0, -1]], "otherwise": 2}})"),
+                             "card", card);
+  world::Object o;
+  o.name = "postcard";
+  o.shape = w.addShape("card", std::move(card));
+  o.transform = world::composeTransform(glm::dvec3(1), glm::dvec3(0), {5, 5, 1});
+  o.fablet = world::FabletBinding{
+      samples + "/fablets/MagicPostcard.ofl",
+      {{"border", {0.05, 0.05}}, {"textureDepth", 0.3}, {"maxThickness", 1.0}, {"fg", "spot"}, {"bg", "spot"},
+       {"white", "a"}, {"black", "b"}},
+      std::nullopt};
+  w.addObject(o);
+  return w;
 }
 
 }  // namespace openfab::fablet::test
