@@ -35,7 +35,7 @@ NearestAttributes::NearestAttributes(const openfl::CompiledFablet& fablet, const
       out.offsetWords = v.at("offset_words");
       out.components = t.components;
       out.integer = t.integer;
-      out.corners = meshAttribute(frames.mesh(), v.at("name"), type, where).words;
+      out.corners = meshAttribute(frames.mesh(), v.at("from"), type, where).words;
       fromMesh_.push_back(std::move(out));
     }
   }

@@ -120,8 +120,10 @@ json reflect(const FabletDecl& fablet, const CompileOptions& options, const Comp
     for (const VolumeVaryingBinding& b : nearest) {
       for (const abi::RecordField& f : layout.fields) {
         if (f.name != b.varying->name || (usesDistance && &f - layout.fields.data() < 2)) continue;
-        varyings.push_back({{"name", f.name}, {"type", f.type.name()}, {"offset_words", f.offset},
-                            {"source", b.fromSurfaceOutput ? "surface_output" : "mesh_attribute"}, {"from", b.sourceName}});
+        json entry = {{"name", f.name}, {"type", f.type.name()}, {"offset_words", f.offset},
+                      {"source", b.fromSurfaceOutput ? "surface_output" : "mesh_attribute"}, {"from", b.sourceName}};
+        if (!b.copiedOutput.empty()) entry["copied_by"] = b.copiedOutput;
+        varyings.push_back(entry);
       }
     }
     r["volume"] = {{"module", "volume.spv"},

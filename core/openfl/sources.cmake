@@ -30,6 +30,7 @@ set(OPENFAB_OPENFL_SOURCES
   spirv_compiler.cpp
   std140_layout.cpp
   stdlib_catalog.cpp
+  surface_copies.cpp
   types.cpp
   uniform_binder.cpp
   varying_binding.cpp)

@@ -1,5 +1,7 @@
 #include "core/openfl/varying_binding.h"
 
+#include "core/openfl/surface_copies.h"
+
 namespace openfab::openfl {
 namespace {
 
@@ -19,21 +21,27 @@ std::vector<VolumeVaryingBinding> bindVolumeVaryings(const FabletDecl& fablet) {
   if (!fablet.volume.present) return bindings;
   for (const Param& v : fablet.volume.varyings) {
     if (!v.nearest || !isUserVarying(v)) continue;
-    if (surfaceVarying(fablet, v.name + "Out", ParamDirection::Out)) bindings.push_back({&v, true, v.name + "Out"});
-    else if (surfaceVarying(fablet, v.name, ParamDirection::Out)) bindings.push_back({&v, true, v.name});
-    else bindings.push_back({&v, false, v.name});
+    std::string output;
+    if (surfaceVarying(fablet, v.name + "Out", ParamDirection::Out)) output = v.name + "Out";
+    else if (surfaceVarying(fablet, v.name, ParamDirection::Out)) output = v.name;
+    if (output.empty()) bindings.push_back({&v, false, v.name, {}});
+    else if (std::optional<std::string> input = copiedInput(fablet.surface, output)) bindings.push_back({&v, false, *input, output});
+    else bindings.push_back({&v, true, output, {}});
   }
   return bindings;
 }
 
 void checkVaryingBindings(const FabletDecl& fablet, Diagnostics& diagnostics) {
   for (const VolumeVaryingBinding& b : bindVolumeVaryings(fablet)) {
-    const Param* source = b.fromSurfaceOutput ? surfaceVarying(fablet, b.sourceName, ParamDirection::Out)
-                                              : surfaceVarying(fablet, b.sourceName, ParamDirection::In);
+    // A copy has its input's type: name the output, which is what the
+    // volume varying was matched with.
+    const bool output = b.fromSurfaceOutput || !b.copiedOutput.empty();
+    const std::string& name = b.copiedOutput.empty() ? b.sourceName : b.copiedOutput;
+    const Param* source = surfaceVarying(fablet, name, output ? ParamDirection::Out : ParamDirection::In);
     if (!source || source->type.isError() || b.varying->type.isError() || source->type == b.varying->type) continue;
     diagnostics.error(b.varying->range, "@nearest varying '" + b.varying->name + "' is " + b.varying->type.name() +
-                                            " but " + (b.fromSurfaceOutput ? "surface output '" : "mesh attribute '") +
-                                            b.sourceName + "' is " + source->type.name());
+                                            " but " + (output ? "surface output '" : "mesh attribute '") + name +
+                                            "' is " + source->type.name());
   }
 }
 

@@ -2,7 +2,8 @@
 // foreground image down to textureDepth (thesis §5.1), @nearest uv on the
 // textured spot mesh equals the brute-force nearest uv, and a @nearest
 // surface output is @Surface run at the nearest base point, on a flat and
-// on a displaced surface.
+// on a displaced surface (or, when it copies a mesh attribute, that
+// attribute: the same bytes).
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -20,6 +21,7 @@
 #include "core/world/shape_attributes.h"
 #include "core/world/world_file.h"
 #include "tests/fablet/fablet_test_support.h"
+#include "tests/openfl/sample_source.h"
 #include "tests/support/test_worlds.h"
 
 namespace openfab::fablet {
@@ -124,6 +126,24 @@ TEST(FabletRender, MagicPostcardBackFaceReliefFollowsTheBackground) {
 TEST(FabletRender, NearestQueriesGiveTheSameBytesOnOneAndTwoThreads) {
   const world::FabWorld w = postcardWorld();
   EXPECT_EQ(test::render(w, 1, "floyd-steinberg")->layers(), test::render(w, 2, "floyd-steinberg")->layers());
+}
+
+TEST(FabletRender, NearestCopiesOfMeshAttributesGiveTheBytesOfSurfaceOutputs) {
+  // MagicPostcard's uvOut and faceOut copy its uv and face, so its volume
+  // phase reads those mesh attributes at the nearest point instead of
+  // running @Surface there (surface_copies.h). The same fablet with a dead
+  // second write to each output keeps them surface outputs; both must
+  // render the same bytes.
+  std::string source = openfl::readSample("MagicPostcard.ofl");
+  const std::string copies = "faceOut = face;";
+  ASSERT_NE(source.find(copies), std::string::npos);
+  source.replace(source.find(copies), copies.size(), copies + "\n        if (face > 99) { uvOut = uv; faceOut = face; }");
+  world::FabWorld outputs = postcardWorld();
+  outputs.objects[0].fablet->path = test::writeFablet("postcard-outputs.ofl", source);
+  const world::FabWorld copied = postcardWorld();
+  const openfl::CompiledFablet compiled = openfl::compileFablet(source, "postcard-outputs.ofl");
+  for (const auto& v : compiled.reflection.at("volume").at("nearest")) EXPECT_EQ(v.at("source"), "surface_output");
+  EXPECT_EQ(test::render(copied, 2, "floyd-steinberg")->layers(), test::render(outputs, 2, "floyd-steinberg")->layers());
 }
 
 // The world's one object, placed in a 40 mm build volume at 100 DPI with

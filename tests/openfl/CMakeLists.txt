@@ -1,6 +1,7 @@
 openfab_add_gtest(test_openfl
   SOURCES lexer_test.cpp parser_test.cpp negative_compile_test.cpp compile_test.cpp
           fablet_cache_test.cpp uniform_binder_test.cpp stdlib_catalog_test.cpp distance_band_test.cpp
+          surface_copies_test.cpp
   LIBS openfab_openfl)
 
 # Runs compiled fablets on the GPU runtime (lavapipe in CI).

@@ -47,11 +47,11 @@ TEST(Compile, MagicPostcardAsPrintedGivesValidSurfaceAndVolumeKernels) {
   EXPECT_EQ((*findNamed(r["uniforms"], "textureDepth"))["offset"], 8);
   EXPECT_EQ((*findNamed(r["uniforms"], "fg"))["offset"], 16);
   EXPECT_EQ((*findNamed(r["uniforms"], "white"))["offset"], 80);
-  // The thesis' rule: volume `uv` reads surface output `uvOut`.
+  // The thesis' rule: volume `uv` reads surface output `uvOut`, which
+  // copies the mesh attribute `uv` (surface_copies_test.cpp).
   const nlohmann::json* uv = findNamed(r["volume"]["nearest"], "uv");
   ASSERT_TRUE(uv);
-  EXPECT_EQ((*uv)["source"], "surface_output");
-  EXPECT_EQ((*uv)["from"], "uvOut");
+  EXPECT_EQ((*uv)["copied_by"], "uvOut");
   EXPECT_EQ((*uv)["offset_words"], 4);  // after nearest point and signed distance
   // 7 words (point, distance, uv), padded to two whole uvec4 texels.
   EXPECT_EQ(r["volume"]["nearest_stride_words"], 8);
