@@ -13,8 +13,9 @@
 namespace openfab::openfl {
 namespace {
 
-// Bumped whenever generated code changes, so stale cache entries miss.
-constexpr std::string_view kCompilerVersion = "openfl-3";
+// Bumped whenever generated code or reflection changes, so stale cache
+// entries miss.
+constexpr std::string_view kCompilerVersion = "openfl-4";
 
 std::uint32_t crcOf(std::string_view text) {
   return crc32Of({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
