@@ -14,7 +14,10 @@
 // varies within a base triangle. They come from running @Surface at the
 // hit's base point itself, as the surface phase runs it on a micro vertex
 // (fablet_surface_phase.h: same quad, same filter widths), so a hit on a
-// micro vertex reads exactly what that vertex computed.
+// micro vertex reads exactly what that vertex computed. An output that
+// only copies a mesh attribute (openfl/surface_copies.h) is bound to that
+// attribute by the compiler and read here as one: the same arithmetic as
+// SurfaceRecords::write, so the same bits, without running @Surface.
 #include <cstdint>
 #include <string>
 #include <vector>
