@@ -4,6 +4,8 @@
 // bind and the results match core/gpu/reference/noise.h.
 #ifndef OFL_NOISE_GLSL
 #define OFL_NOISE_GLSL
+// For [[unroll]] on the fractal loops, below.
+#extension GL_EXT_control_flow_attributes : enable
 
 #include "hash.glsl"
 
@@ -135,14 +137,20 @@ float ofl_simplex(vec2 p) {
 // `precise` keeps the octave position an exact running product: otherwise
 // the driver may fold unrolled p * l * l into p * (l * l), whose different
 // rounding at large coordinates moves the lattice cell and breaks
-// agreement with the CPU reference.
+// agreement with the CPU reference. [[unroll]] asks lavapipe to unroll
+// the loop when the octave count is a constant, as fablets write it: the
+// amber's 4-octave fbm on a 3-inch armadillo rendered in 6.8-6.9 s with it
+// and 7.4-7.6 s without. Unrolled, the driver contracts some of the
+// octaves' arithmetic differently, so 4-octave sums move in their last
+// bits (well within the reference tests' 8 ulp); the 3-octave sums of the
+// marble samples kept their bytes. A count from a uniform still loops.
 #define OFLP_DEFINE_FRACTAL(NAME, VEC, TERM)                               \
   float NAME(VEC p, int octaves, float lacunarity, float gain) {           \
     precise VEC q = p;                                                     \
     float sum = 0.0;                                                       \
     float amplitude = 1.0;                                                 \
     int n = clamp(octaves, 0, OFL_MAX_OCTAVES);                            \
-    for (int i = 0; i < n; ++i) {                                          \
+    [[unroll]] for (int i = 0; i < n; ++i) {                               \
       sum += amplitude * TERM(ofl_perlin(q));                              \
       q = q * lacunarity;                                                  \
       amplitude *= gain;                                                   \
