@@ -439,9 +439,12 @@ void LayerDiffuser::sendUp(int y) {
   // it now takes what this layer sends up.
   auto write = [&](int row) {
     const bool zero = !anySent(row - 1) && !anySent(row) && !anySent(row + 1);
-    if (zero)
+    // A row marked zero holds zeros (ErrorPlane::reset, or an earlier
+    // clear): under runs of single-material voxels, which send nothing up
+    // layer after layer, clearing it again was 2-4 % of the marble table.
+    if (zero && !plane_->zeroRows[row])
       plane_->cells.clear(row * nx, (row + 1) * nx);
-    else
+    else if (!zero)
       plane_->cells.setColumnSums(row * nx, nx, sums(row - 1), sums(row), sums(row + 1));
     plane_->zeroRows[row] = zero;
   };
