@@ -442,10 +442,10 @@ void LayerDiffuser::sendUp(int y) {
     // A row marked zero holds zeros (ErrorPlane::reset, or an earlier
     // clear): under runs of single-material voxels, which send nothing up
     // layer after layer, clearing it again was 2-4 % of the marble table.
-    if (zero && !plane_->zeroRows[row])
-      plane_->cells.clear(row * nx, (row + 1) * nx);
-    else if (!zero)
+    if (!zero)
       plane_->cells.setColumnSums(row * nx, nx, sums(row - 1), sums(row), sums(row + 1));
+    else if (!plane_->zeroRows[row])
+      plane_->cells.clear(row * nx, (row + 1) * nx);
     plane_->zeroRows[row] = zero;
   };
   if (y >= 1) write(y - 1);
