@@ -15,3 +15,6 @@ add_library(openfab_dither STATIC
 openfab_target_defaults(openfab_dither)
 target_link_libraries(openfab_dither PUBLIC openfab_common openfab_engine openfab_tiles nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb)
+# The 3x3 sums of the 3D error plane are plain loops over whole rows of
+# cells, which GCC vectorizes only at -O3 (plain x86-64 code still).
+set_source_files_properties(error_cells.cpp PROPERTIES COMPILE_OPTIONS "-O3")

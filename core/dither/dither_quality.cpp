@@ -53,6 +53,9 @@ void DitherQuality::flush(Windows& w, std::vector<double>& errorSum, std::vector
 void DitherQuality::addLayerToBand() {
   const int C = layer_.channels;
   for (std::size_t i = 0; i < layer_.count.size(); ++i) {
+    // A window without solid voxels holds no units (most windows of a
+    // layer through a few small parts).
+    if (layer_.count[i] == 0) continue;
     voxels_ += layer_.count[i];
     band_.count[i] += layer_.count[i];
     for (int c = 0; c < C; ++c) {

@@ -167,10 +167,18 @@ void LayerDiffuser::scanRow(int y, float* debt, std::uint8_t* __restrict row) {
   } else {
     // Runs of solid voxels, and of void (whole rows and spans outside
     // objects), which only skipVoid sees.
+    if (voidRow_[y % kInputRows]) {
+      // A row with no solid voxel (most rows of a layer through a few
+      // small parts) was not gathered: one void run.
+      std::fill(row, row + nx_, std::uint8_t(0));
+      skipVoid<kVolume, kDir, kDense>(y, 0, nx_, debt);
+      return;
+    }
     const std::uint8_t* own = own_.data() + std::size_t(y % kInputRows) * nx_;
     for (int x = start; x != end;) {
       const bool solid = own[x] != 0;
       int stop = x;
+      if (!solid) stop = voidRunEnd<kDir>(own, x, end);
       while (stop != end && (own[stop] != 0) == solid) stop += kDir;
       const int lo = kDir > 0 ? x : stop + 1, hi = kDir > 0 ? stop : x + 1;
       if (solid) {
@@ -182,6 +190,18 @@ void LayerDiffuser::scanRow(int y, float* debt, std::uint8_t* __restrict row) {
       x = stop;
     }
   }
+}
+
+template <int kDir>
+int LayerDiffuser::voidRunEnd(const std::uint8_t* own, int x, int end) {
+  // Eight void voxels at a time (long runs of void lie between the parts
+  // of a layer); the byte loop in scanRow finds the run's exact end.
+  if constexpr (kDir > 0) {
+    for (std::uint64_t w; x + 8 <= end && (std::memcpy(&w, own + x, 8), w == 0);) x += 8;
+  } else {
+    for (std::uint64_t w; x - 7 > end && (std::memcpy(&w, own + x - 7, 8), w == 0);) x -= 8;
+  }
+  return x;
 }
 
 template <int C>
@@ -203,6 +223,9 @@ void LayerDiffuser::gatherRow(int y) {
   std::uint8_t* __restrict taps = taps_.data() + slot;
   // The taps inside the row eight voxels at a time (a byte per voxel of
   // each solid neighbour's bit), the row's ends by tapsOf.
+  // A void row needs no inputs: its voxels read none (scanRow).
+  voidRow_[y % kInputRows] = mix_.nextSolid(first, last) == last;
+  if (voidRow_[y % kInputRows]) return;
   const std::uint8_t* size = mix_.sizes() + first;
   const std::uint8_t* below = y + 1 < ny_ ? size + nx_ : nullptr;
   auto solid8 = [](const std::uint8_t* sizes) {
@@ -329,7 +352,7 @@ void LayerDiffuser::scanSolid(int y, int lo, int hi, float* runDebt, std::uint8_
     }
   }
   std::copy_n(debt, C, runDebt);
-  if (kVolume) upSent_[y % 3] = true;
+  if (kVolume) upSent_[y % 3] = true, upZero_[y % 3] = false;
 }
 
 template <bool kVolume, int kDir, int C>
@@ -338,7 +361,10 @@ void LayerDiffuser::skipVoid(int y, int lo, int hi, float* debt) {
   // (what its neighbours send it is zero), the error from below goes to
   // the debt in scan order, and nothing is sent up.
   if (!kVolume) return;
-  up_[y % 3].clear(std::size_t(lo) + 1, std::size_t(hi) + 1);
+  // Under void the up row is zero; a row buffer known to be zero (no
+  // voxel sent into it since it was last cleared whole) is left alone.
+  if (!upZero_[y % 3]) up_[y % 3].clear(std::size_t(lo) + 1, std::size_t(hi) + 1);
+  if (lo == 0 && hi == nx_) upZero_[y % 3] = true;
   if (plane_->zeroRows[y]) return;
   const float* plane = plane_->cells.data() + std::size_t(y) * nx_ * C;
   for (int x = kDir > 0 ? lo : hi - 1; x != (kDir > 0 ? hi : lo - 1); x += kDir)

@@ -86,6 +86,10 @@ class LayerDiffuser {
   void scanSolid(int y, int lo, int hi, float* debt, std::uint8_t* __restrict row);
   template <bool kVolume, int kDir, int C>
   void skipVoid(int y, int lo, int hi, float* debt);
+  // Dense: from void voxel x of a row's `own`, the next voxel along kDir
+  // (up to `end`, exclusive) that may be solid.
+  template <int kDir>
+  static int voidRunEnd(const std::uint8_t* own, int x, int end);
   // Sparse: one voxel, and what it sends.
   template <bool kVolume, int kDir>
   engine::MaterialSlot visit(int x, int y, float* debt);
@@ -119,11 +123,15 @@ class LayerDiffuser {
   // stands for the rows outside the layer.
   ErrorCells up_[3], across_[3], zero_;
   bool upSent_[3] = {};
+  // Dense: whether up_[i] is known to be all zero (skipVoid clears it
+  // only if not).
+  bool upZero_[3] = {true, true, true};
   std::vector<float> e_;  // sparse: corrected error of the voxel being visited; zero between voxels
   // Dense: gatherRow's inputs, per voxel x of row slot s (y % kInputRows).
   std::vector<float> shares_;          // (s * nx + x) * channels + c: the voxel's share of channel c
   std::vector<std::uint8_t> own_;      // s * nx + x; bit c: the voxel holds channel c; zero: void
   std::vector<std::uint8_t> taps_;     // s * nx + x; tapsOf
+  std::uint8_t voidRow_[kInputRows] = {};  // slot s: no solid voxel in the row (nothing gathered)
   std::size_t base_ = 0;
   int layer_ = 0;
   float* debt_ = nullptr;

@@ -87,6 +87,13 @@ std::size_t MixtureGrid::skipVoid(std::size_t v, std::size_t end) const {
   const std::uint8_t* count = count_.data();
   for (; v < end && v % 8 != 0; ++v)
     if (count[v]) return v;
+  // 32 voxels a step while all are void (rows between the small parts of
+  // a layer are long runs of it), then 8.
+  for (; v + 32 <= end; v += 32) {
+    std::uint64_t word[4];
+    std::memcpy(word, count + v, sizeof word);
+    if (word[0] | word[1] | word[2] | word[3]) break;
+  }
   for (; v + 8 <= end; v += 8) {
     std::uint64_t word;
     std::memcpy(&word, count + v, sizeof word);

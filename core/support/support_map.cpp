@@ -181,14 +181,20 @@ bool SupportMap::couldRaise(const glm::dvec3& lo, const glm::dvec3& hi) const {
 }
 
 std::int64_t SupportMap::fillLayer(std::int32_t layer, std::span<std::uint8_t> slots, std::uint8_t supportSlot) const {
+  // Below the highest populated layer: layer + 1 < height. Heights are
+  // 16-bit and a print has at most kMaxLayers layers, so `above` fits.
+  const auto above = static_cast<std::uint16_t>(layer + 1);
+  const std::uint16_t* __restrict height = height_.data();
+  std::uint8_t* __restrict slot = slots.data();
+  // Every slot is stored, filled or not: without a branch the loop
+  // vectorizes (the branchy one was 4 % of the marble table, whose layers
+  // are nearly all support below its top).
   std::int64_t filled = 0;
-  // Below the highest populated layer: layer + 1 < height.
-  const std::int32_t above = layer + 1;
-  for (std::size_t v = 0; v < slots.size(); ++v)
-    if (slots[v] == 0 && above < height_[v]) {
-      slots[v] = supportSlot;
-      ++filled;
-    }
+  for (std::size_t v = 0; v < slots.size(); ++v) {
+    const bool fill = (slot[v] == 0) & (above < height[v]);
+    slot[v] = fill ? supportSlot : slot[v];
+    filled += fill;
+  }
   return filled;
 }
 
