@@ -20,7 +20,10 @@ bool MaterialChannels::addFrom(const engine::MixtureGrid& mixtures) {
   const std::size_t n = mixtures.voxelCount();
   std::vector<Firsts> firsts((n + kChunk - 1) / kChunk);
   std::uint64_t seen = 0;  // bit s - 1 for slot s
-  for (const engine::MaterialSlot s : slots_) seen |= std::uint64_t(1) << (s - 1);
+  for (const engine::MaterialSlot s : slots_) seen |= engine::slotBit(s);
+  // Every slot the grid may hold is known: nothing to scan for (after the
+  // first slabs, nearly always; the scans were 3-5 % of the marble table).
+  if ((mixtures.possibleSlots() & ~seen) == 0) return false;
   tbb::parallel_for(std::size_t(0), firsts.size(), [&](std::size_t k) {
     Firsts& first = firsts[k];
     first.fill(kNone);

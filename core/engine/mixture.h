@@ -30,6 +30,8 @@ namespace openfab::engine {
 inline constexpr int kMaxMaterialsPerVoxel = 16;
 inline constexpr int kMaxMaterialsPerWorld = 64;
 using MaterialSlot = std::uint8_t;  // 0 = void, 1..64 = printer material
+// A slot's bit in a mask of slots: bit s - 1 for slot s, none for void.
+constexpr std::uint64_t slotBit(MaterialSlot s) { return s ? std::uint64_t(1) << ((s - 1) & 63) : 0; }
 
 // A voxel's shares, read as floats in [0, 1].
 class Shares {
@@ -58,6 +60,12 @@ class MixtureGrid {
 
   std::size_t voxelCount() const { return count_.size(); }
   int capacity() const { return capacity_; }
+  // What the grid's writer promises: no voxel holds a slot outside this
+  // mask (bit s - 1 for slot s; every slot by default). Readers that look
+  // for slots they have not seen yet (MaterialChannels::addFrom) need not
+  // scan the grid once they know every slot it may hold.
+  std::uint64_t possibleSlots() const { return possibleSlots_; }
+  void setPossibleSlots(std::uint64_t mask) { possibleSlots_ = mask; }
   static std::size_t bytesPerVoxel(int capacity) {
     return 1 + std::size_t(capacity) * sizeof(MaterialSlot) + std::size_t(capacity - 1) * sizeof(std::uint16_t);
   }
@@ -116,6 +124,7 @@ class MixtureGrid {
   std::size_t stored() const { return std::size_t(capacity_ - 1); }
 
   int capacity_ = 0;
+  std::uint64_t possibleSlots_ = ~std::uint64_t(0);
   std::vector<std::uint8_t> count_;
   // Entries beyond a voxel's count are never read, so they are left
   // uninitialized: a grid for a whole slice costs no fill, and only the

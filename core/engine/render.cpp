@@ -165,6 +165,10 @@ class PrintSession::Impl {
 
     const int maxSlab = std::max({plan_.firstSlabLayers, plan_.slabLayers, layerMultiple_});
     mixtures_ = MixtureGrid(layerVoxels * maxSlab, capacity_);
+    // The stages write every voxel of the grid, so their slots are all it holds.
+    std::uint64_t possible = 0;
+    for (const auto& o : objects_) possible |= o.stage->possibleSlots();
+    mixtures_.setPossibleSlots(possible);
     slots_.assign(layerVoxels * maxSlab, 0);
     // The range's buffers go when it ends, however it ends; the session
     // keeps only what it placed. The ledger holds the layers in use (see

@@ -2,6 +2,7 @@
 // The volume phase (thesis §4.5): given the voxels an object owns in a slab
 // after priority, produce each voxel's material mixture. Constant materials
 // are the simplest stage; fablets plug in through the same interface.
+#include <cstdint>
 #include <span>
 #include <string>
 
@@ -26,6 +27,9 @@ class VolumeStage {
   virtual ~VolumeStage() = default;
   // Most materials this stage puts in one voxel (sizes the mixture grid).
   virtual int maxMaterials() const = 0;
+  // Bit s - 1 for each printer slot s this stage may put in a voxel; every
+  // slot unless the stage says otherwise (see MixtureGrid::possibleSlots).
+  virtual std::uint64_t possibleSlots() const { return ~std::uint64_t(0); }
   // Writes the mixture of every voxel in batch.spans into `out`. Called
   // from the engine thread; a stage parallelises internally.
   virtual void evaluate(const VolumeBatch& batch, MixtureGrid& out) = 0;
@@ -42,6 +46,7 @@ class ConstantMaterialStage final : public VolumeStage {
  public:
   explicit ConstantMaterialStage(MaterialSlot slot) : slot_(slot) {}
   int maxMaterials() const override { return 1; }
+  std::uint64_t possibleSlots() const override { return slotBit(slot_); }
   void evaluate(const VolumeBatch& batch, MixtureGrid& out) override;
 
  private:

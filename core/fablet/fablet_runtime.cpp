@@ -92,11 +92,16 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
   nlohmann::json values = object.fablet->uniforms;
   std::vector<std::uint8_t> uniforms;
   BoundTextures textures;
+  std::uint64_t slots = 0;  // of the Material uniforms
   try {
     textures = bindTextures(r, values, world, where);
     uniforms = openfl::packUniforms(r, values, [&](const std::string& name) -> std::optional<int> {
       for (const auto& m : world.printer.materials)
-        if (m.name == name) return world.printer.slotOf(m.id);
+        if (m.name == name) {
+          const int slot = world.printer.slotOf(m.id);
+          slots |= engine::slotBit(static_cast<engine::MaterialSlot>(slot));
+          return slot;
+        }
       return std::nullopt;
     });
   } catch (const InputError& e) {
@@ -153,7 +158,7 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
     // A margin no float rounding of the fablet's comparisons comes near.
     use.exactness.enough = std::max(0.0f, static_cast<float>(needs->firstStep * (1 - 1e-4) - 1e-4));
   }
-  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(), use,
+  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(), slots, use,
                                              std::move(surface), std::move(attributes), std::move(displacement), frame);
 }
 

@@ -48,11 +48,13 @@ class FabletVolumeStage final : public engine::VolumeStage {
   // `displacement` is the fablet's surface phase when it has @Surface.
   // `surface` is the base mesh for nearest queries; it is needed only when
   // the surface is not displaced.
-  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, NearestUse use,
+  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, std::uint64_t slots, NearestUse use,
                     std::shared_ptr<const NearestSurface> surface, std::shared_ptr<const NearestAttributes> attributes,
                     std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame);
 
   int maxMaterials() const override { return capacity_; }
+  // The slots of its Material uniforms: materials reach a fablet no other way.
+  std::uint64_t possibleSlots() const override { return slots_; }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override;
   // Kernel buffers and the nearest-surface structures as they are now
   // (their caches grow while streaming, up to about two cell layers over
@@ -75,6 +77,7 @@ class FabletVolumeStage final : public engine::VolumeStage {
 
   std::unique_ptr<Kernel> kernel_;
   int capacity_;
+  std::uint64_t slots_;  // slotBit of each Material uniform's slot
   NearestUse use_;
   std::shared_ptr<const NearestSurface> surface_;
   std::shared_ptr<const NearestAttributes> attributes_;

@@ -15,6 +15,7 @@ class GradedMaterialStage final : public engine::VolumeStage {
       : field_(std::move(field)), soft_(soft), hard_(hard) {}
 
   int maxMaterials() const override { return 2; }
+  std::uint64_t possibleSlots() const override { return engine::slotBit(soft_) | engine::slotBit(hard_); }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override;
 
  private:

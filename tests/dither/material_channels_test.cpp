@@ -37,5 +37,27 @@ TEST(MaterialChannels, NumbersSlotsInOrderOfFirstAppearanceAcrossChunks) {
   EXPECT_EQ(channels.channelOf(1), 4);
 }
 
+TEST(MaterialChannels, ScansOnlyWhileAPossibleSlotIsUnseen) {
+  // The grid's writer promises slots 2 and 4. Once both are numbered the
+  // grid is not scanned: a slot that breaks the promise (6, written here
+  // only to see whether the grid was read) is not found.
+  engine::MixtureGrid grid(1000, 2);
+  grid.setPossibleSlots(engine::slotBit(2) | engine::slotBit(4));
+  const engine::MaterialSlot fourTwo[] = {4, 2};
+  const float half[] = {0.5f, 0.5f};
+  grid.set(10, fourTwo, half);
+  dither::MaterialChannels channels;
+  EXPECT_TRUE(channels.addFrom(grid));
+  ASSERT_EQ(channels.count(), 2);
+  EXPECT_EQ(channels.slotOf(0), 4);
+  grid.setSingle(20, 6);
+  EXPECT_FALSE(channels.addFrom(grid));
+  EXPECT_EQ(channels.channelOf(6), -1);
+  // A promise that includes it, and the scan finds it.
+  grid.setPossibleSlots(grid.possibleSlots() | engine::slotBit(6));
+  EXPECT_TRUE(channels.addFrom(grid));
+  EXPECT_EQ(channels.channelOf(6), 2);
+}
+
 }  // namespace
 }  // namespace openfab

@@ -43,6 +43,8 @@ TEST(FabletStage, MarbleMixturesMatchTheCppReference) {
   const world::FabWorld w = marbleWorld(kMarble);
   auto stage = runtime()->makeStage(w, w.objects[0], {});
   ASSERT_EQ(stage->maxMaterials(), 2);
+  // Its two Material uniforms, "a" and "c": slots 1 and 3.
+  EXPECT_EQ(stage->possibleSlots(), engine::slotBit(1) | engine::slotBit(3));
 
   engine::SlabInfo slab;
   slab.columns = 20;

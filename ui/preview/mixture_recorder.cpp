@@ -12,6 +12,7 @@ class RecordingStage final : public engine::VolumeStage {
   RecordingStage(std::unique_ptr<engine::VolumeStage> inner, MixtureRecorder& recorder)
       : inner_(std::move(inner)), recorder_(recorder) {}
   int maxMaterials() const override { return inner_->maxMaterials(); }
+  std::uint64_t possibleSlots() const override { return inner_->possibleSlots(); }
   std::size_t bytes() const override { return inner_->bytes(); }
   tessellate::SurfacePhase* surfacePhase() override { return inner_->surfacePhase(); }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override {
