@@ -31,15 +31,6 @@ void MixtureGrid::releaseFrom(std::size_t first) {
   release(units_, stored());
 }
 
-namespace {
-// A share in [0, 1] to its nearest whole unit; an infinite total makes
-// the share NaN, which takes nothing (max() takes it to 0).
-std::uint32_t roundedUnits(float share) {
-  const float clamped = std::min(std::max(0.0f, share), 1.0f);
-  return static_cast<std::uint32_t>(clamped * float(Shares::kUnits) + 0.5f);
-}
-}  // namespace
-
 void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities) {
   MaterialSlot* slots = slots_.data() + v * capacity_;
   // A local: the byte stores into `slots` could alias the member.

@@ -18,6 +18,7 @@
 // Since they sum to exactly 32768, a voxel's last share is not stored but
 // is what the others leave: two materials cost 5 bytes a voxel, not 7, and
 // one costs 2, not 4 (a 12-inch layer of two materials, 26 MB less).
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -109,6 +110,27 @@ class MixtureGrid {
   // largest takes the rest, so the shares sum to exactly 1. An empty result
   // leaves the voxel void.
   void set(std::size_t v, std::span<const MaterialSlot> materials, std::span<const float> quantities);
+  // set() of a list of two entries (a two-material grading, the usual
+  // fablet), as straight-line code inlined into the caller's loop: out of
+  // line, with the general loop, it was a tenth of the marble table.
+  void setTwo(std::size_t v, MaterialSlot a, float qa, MaterialSlot b, float qb) {
+    const bool hasA = qa > 0 && a != 0, hasB = qb > 0 && b != 0;
+    MaterialSlot* slots = slots_.data() + v * capacity_;
+    if (!(hasA && hasB) || capacity_ < 2) {
+      // At most one entry kept (the first, if the grid holds only one).
+      count_[v] = hasA || hasB;
+      slots[0] = hasA ? a : b;
+      return;
+    }
+    slots[0] = a;
+    slots[1] = b;
+    count_[v] = 2;
+    // As in set(): the smaller share (the first on a tie) is rounded, the
+    // larger takes the rest, and the first entry's units are stored.
+    const bool firstLarger = !(qb > qa);
+    const std::uint32_t u = std::min(roundedUnits((firstLarger ? qb : qa) / (qa + qb)), Shares::kUnits);
+    units_[v * stored()] = static_cast<std::uint16_t>(firstLarger ? Shares::kUnits - u : u);
+  }
   // Voxels [v, v + voxels) of `from` as they are (already filtered and
   // normalised), into [to, to + voxels); `from` may have a larger
   // capacity if the voxels fit.
@@ -122,6 +144,7 @@ class MixtureGrid {
   std::size_t skipVoid(std::size_t v, std::size_t end) const;
   // Shares stored per voxel: all but the last.
   std::size_t stored() const { return std::size_t(capacity_ - 1); }
+  static std::uint32_t roundedUnits(float share);
 
   int capacity_ = 0;
   std::uint64_t possibleSlots_ = ~std::uint64_t(0);
@@ -132,5 +155,12 @@ class MixtureGrid {
   std::vector<MaterialSlot, UninitializedAllocator<MaterialSlot>> slots_;
   std::vector<std::uint16_t, UninitializedAllocator<std::uint16_t>> units_;  // stored() per voxel, 1/Shares::kUnits each
 };
+
+// A share in [0, 1] to its nearest whole unit; an infinite total makes
+// the share NaN, which takes nothing (max() takes it to 0).
+inline std::uint32_t MixtureGrid::roundedUnits(float share) {
+  const float clamped = std::min(std::max(0.0f, share), 1.0f);
+  return static_cast<std::uint32_t>(clamped * float(Shares::kUnits) + 0.5f);
+}
 
 }  // namespace openfab::engine

@@ -193,13 +193,22 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
     const engine::VoxelSpan& span = batch.spans[piece.span];
     engine::MaterialSlot slots[openfl::abi::kMaxMixtureEntries];
     float amounts[openfl::abi::kMaxMixtureEntries];
+    const std::size_t first = slab.index(span.layer, span.row, 0);
+    if (k == 2) {
+      for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
+        const std::uint32_t* r = records + 4 * (piece.first + std::size_t(x - piece.x0));
+        out.setTwo(first + x, static_cast<engine::MaterialSlot>(r[0]), std::bit_cast<float>(r[2]),
+                   static_cast<engine::MaterialSlot>(r[1]), std::bit_cast<float>(r[3]));
+      }
+      return;
+    }
     for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
       const std::uint32_t* r = records + 2 * k * (piece.first + std::size_t(x - piece.x0));
       for (std::size_t e = 0; e < k; ++e) {
         slots[e] = static_cast<engine::MaterialSlot>(r[e]);
         amounts[e] = std::bit_cast<float>(r[k + e]);
       }
-      out.set(slab.index(span.layer, span.row, x), std::span(slots, k), std::span(amounts, k));
+      out.set(first + x, std::span(slots, k), std::span(amounts, k));
     }
   });
 }

@@ -7,7 +7,6 @@ namespace openfab::material {
 
 void GradedMaterialStage::evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) {
   const engine::SlabInfo& slab = batch.slab;
-  const engine::MaterialSlot slots[2] = {soft_, hard_};
   // Spans cover disjoint voxels, so they can be written in parallel.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.spans.size()),
                     [&](const tbb::blocked_range<std::size_t>& r) {
@@ -18,8 +17,7 @@ void GradedMaterialStage::evaluate(const engine::VolumeBatch& batch, engine::Mix
       const std::size_t base = slab.index(s.layer, s.row, 0);
       for (std::int32_t x = s.x0; x < s.x1; ++x) {
         const float f = float(field_.hardShare({slab.frame.centreMm(slab.originColumn + x, 0), y, z}));
-        const float q[2] = {1 - f, f};
-        out.set(base + x, slots, q);
+        out.setTwo(base + x, soft_, 1 - f, hard_, f);
       }
     }
   });

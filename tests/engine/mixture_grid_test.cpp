@@ -141,5 +141,31 @@ TEST(MixtureGrid, ResizeKeepsNewVoxelsVoid) {
   for (std::size_t v = 1; v < 6; ++v) EXPECT_EQ(g.size(v), 0) << v;
 }
 
+TEST(MixtureGrid, SetTwoGivesWhatSetGivesForTwoEntries) {
+  // Every kind of pair: both kept (either larger, ties, a sum that is not
+  // 1), one dropped (zero, negative, NaN, void slot), both dropped,
+  // infinities, and grids that keep one, two or three materials a voxel.
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  const float values[] = {0.3f, 0.7f, 0.5f, 1.0f, 1e-7f, 0.0f, -0.2f, nan, inf, 2.5f, 0.49999f};
+  const MaterialSlot slotPairs[][2] = {{1, 2}, {5, 3}, {0, 4}, {4, 0}};
+  int compared = 0;
+  for (const int capacity : {1, 2, 3})
+    for (const auto& ab : slotPairs)
+      for (const float qa : values)
+        for (const float qb : values) {
+          MixtureGrid viaSet(1, capacity), viaTwo(1, capacity);
+          const float q[] = {qa, qb};
+          viaSet.set(0, ab, q);
+          viaTwo.setTwo(0, ab[0], qa, ab[1], qb);
+          ASSERT_EQ(viaTwo.size(0), viaSet.size(0)) << capacity << " " << qa << " " << qb;
+          for (int i = 0; i < viaSet.size(0); ++i) {
+            EXPECT_EQ(viaTwo.materials(0)[i], viaSet.materials(0)[i]);
+            EXPECT_EQ(viaTwo.quantities(0).units(i), viaSet.quantities(0).units(i)) << qa << " " << qb;
+          }
+          ++compared;
+        }
+  EXPECT_EQ(compared, 3 * 4 * 11 * 11);
+}
+
 }  // namespace
 }  // namespace openfab::engine
