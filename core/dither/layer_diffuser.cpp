@@ -165,8 +165,6 @@ void LayerDiffuser::scanRow(int y, float* debt, std::uint8_t* __restrict row) {
   if constexpr (kDense == 0) {
     for (int x = start; x != end; x += kDir) row[x] = visit<kVolume, kDir>(x, y, debt);
   } else {
-    // Runs of solid voxels, and of void (whole rows and spans outside
-    // objects), which only skipVoid sees.
     if (voidRow_[y % kInputRows]) {
       // A row with no solid voxel (most rows of a layer through a few
       // small parts) was not gathered: one void run.
@@ -174,6 +172,8 @@ void LayerDiffuser::scanRow(int y, float* debt, std::uint8_t* __restrict row) {
       skipVoid<kVolume, kDir, kDense>(y, 0, nx_, debt);
       return;
     }
+    // Runs of solid voxels, and of void (spans outside objects), which
+    // only skipVoid sees.
     const std::uint8_t* own = own_.data() + std::size_t(y % kInputRows) * nx_;
     for (int x = start; x != end;) {
       const bool solid = own[x] != 0;
@@ -216,6 +216,10 @@ void LayerDiffuser::gatherRows(int y0, int y1) {
 template <int kDir, int C>
 void LayerDiffuser::gatherRow(int y) {
   const std::size_t first = base_ + std::size_t(y) * nx_, last = first + nx_;
+  // A void row needs no inputs: its voxels read none (scanRow).
+  const std::size_t firstSolid = mix_.nextSolid(first, last);
+  voidRow_[y % kInputRows] = firstSolid == last;
+  if (firstSolid == last) return;
   const std::size_t slot = std::size_t(y % kInputRows) * nx_;
   // Restrict: byte stores may alias anything, the grid's members included.
   float* __restrict shares = shares_.data() + slot * C;
@@ -223,9 +227,6 @@ void LayerDiffuser::gatherRow(int y) {
   std::uint8_t* __restrict taps = taps_.data() + slot;
   // The taps inside the row eight voxels at a time (a byte per voxel of
   // each solid neighbour's bit), the row's ends by tapsOf.
-  // A void row needs no inputs: its voxels read none (scanRow).
-  voidRow_[y % kInputRows] = mix_.nextSolid(first, last) == last;
-  if (voidRow_[y % kInputRows]) return;
   const std::uint8_t* size = mix_.sizes() + first;
   const std::uint8_t* below = y + 1 < ny_ ? size + nx_ : nullptr;
   auto solid8 = [](const std::uint8_t* sizes) {
@@ -245,7 +246,7 @@ void LayerDiffuser::gatherRow(int y) {
   taps[0] = static_cast<std::uint8_t>(tapsOf<kDir>(0, y));
   taps[nx_ - 1] = static_cast<std::uint8_t>(tapsOf<kDir>(nx_ - 1, y));
   std::fill_n(own, nx_, std::uint8_t(0));
-  for (std::size_t v = mix_.nextSolid(first, last); v < last; v = mix_.nextSolid(v + 1, last)) {
+  for (std::size_t v = firstSolid; v < last; v = mix_.nextSolid(v + 1, last)) {
     const int x = int(v - first);
     const int n = size[x];  // at most C: each of its materials has a channel
     const engine::MaterialSlot* materials = mix_.materials(v).data();

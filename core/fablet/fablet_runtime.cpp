@@ -158,8 +158,9 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
     // A margin no float rounding of the fablet's comparisons comes near.
     use.exactness.enough = std::max(0.0f, static_cast<float>(needs->firstStep * (1 - 1e-4) - 1e-4));
   }
-  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(), slots, use,
-                                             std::move(surface), std::move(attributes), std::move(displacement), frame);
+  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(), slots,
+                                             use, std::move(surface), std::move(attributes), std::move(displacement),
+                                             frame);
 }
 
 }  // namespace openfab::fablet

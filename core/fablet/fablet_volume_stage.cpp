@@ -24,8 +24,7 @@ float beyondBand(float band) { return 2 * band + 1.0f; }
 }  // namespace
 
 FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, std::uint64_t slots,
-                                     NearestUse use,
-                                     std::shared_ptr<const NearestSurface> surface,
+                                     NearestUse use, std::shared_ptr<const NearestSurface> surface,
                                      std::shared_ptr<const NearestAttributes> attributes,
                                      std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame)
     : kernel_(std::move(volume)), capacity_(mixtureCapacity), slots_(slots), use_(use), surface_(std::move(surface)),
