@@ -56,12 +56,7 @@ void MixtureGrid::set(std::size_t v, std::span<const MaterialSlot> materials, st
   count_[v] = static_cast<std::uint8_t>(n);
   if (n < 2) return;  // one material: the whole voxel, nothing stored
   if (n == 2) {
-    // The usual grading: one division, and no branch on which of the two
-    // is larger (either may be, and that branch mispredicted about every
-    // other voxel). What the loop below gives for n = 2.
-    const int other = 1 - largest;
-    const std::uint32_t u = std::min(roundedUnits(q[other] / total), Shares::kUnits);
-    stored[0] = static_cast<std::uint16_t>(other == 0 ? u : Shares::kUnits - u);
+    stored[0] = firstOfTwo(q[0], q[1]);  // what the loop below gives for n = 2
     return;
   }
   std::uint32_t left = Shares::kUnits;

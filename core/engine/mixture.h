@@ -125,11 +125,7 @@ class MixtureGrid {
     slots[0] = a;
     slots[1] = b;
     count_[v] = 2;
-    // As in set(): the smaller share (the first on a tie) is rounded, the
-    // larger takes the rest, and the first entry's units are stored.
-    const bool firstLarger = !(qb > qa);
-    const std::uint32_t u = std::min(roundedUnits((firstLarger ? qb : qa) / (qa + qb)), Shares::kUnits);
-    units_[v * stored()] = static_cast<std::uint16_t>(firstLarger ? Shares::kUnits - u : u);
+    units_[v * stored()] = firstOfTwo(qa, qb);
   }
   // Voxels [v, v + voxels) of `from` as they are (already filtered and
   // normalised), into [to, to + voxels); `from` may have a larger
@@ -145,6 +141,15 @@ class MixtureGrid {
   // Shares stored per voxel: all but the last.
   std::size_t stored() const { return std::size_t(capacity_ - 1); }
   static std::uint32_t roundedUnits(float share);
+  // The stored units of the first of two kept entries: the smaller share
+  // (the first on a tie) is rounded and the larger takes the rest, with
+  // one division and no branch on which is larger (either may be, and that
+  // branch mispredicted about every other voxel).
+  static std::uint16_t firstOfTwo(float qa, float qb) {
+    const bool firstLarger = !(qb > qa);
+    const std::uint32_t u = std::min(roundedUnits((firstLarger ? qb : qa) / (qa + qb)), Shares::kUnits);
+    return static_cast<std::uint16_t>(firstLarger ? Shares::kUnits - u : u);
+  }
 
   int capacity_ = 0;
   std::uint64_t possibleSlots_ = ~std::uint64_t(0);

@@ -190,8 +190,6 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
   tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
     const Piece& piece = pieces[i];
     const engine::VoxelSpan& span = batch.spans[piece.span];
-    engine::MaterialSlot slots[openfl::abi::kMaxMixtureEntries];
-    float amounts[openfl::abi::kMaxMixtureEntries];
     const std::size_t first = slab.index(span.layer, span.row, 0);
     if (k == 2) {
       for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
@@ -201,6 +199,8 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
       }
       return;
     }
+    engine::MaterialSlot slots[openfl::abi::kMaxMixtureEntries];
+    float amounts[openfl::abi::kMaxMixtureEntries];
     for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
       const std::uint32_t* r = records + 2 * k * (piece.first + std::size_t(x - piece.x0));
       for (std::size_t e = 0; e < k; ++e) {
