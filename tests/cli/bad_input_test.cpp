@@ -1,5 +1,7 @@
 // Bad input: a clear message naming the file and line or the object and
 // field, exit code 2, and no output left behind that looks complete.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "tests/cli/run_cli.h"
@@ -32,9 +34,21 @@ std::string fabletObject(const std::string& fablet, const std::string& uniforms)
 }
 
 std::vector<BadCase> cases() {
-  const std::string garbage = (fs::temp_directory_path() / "openfab_garbage.obj").string();
+  // A folder per process: every test_cli process builds this list, and
+  // CTest runs them side by side; one rewriting a shared file while
+  // another's openfab read it made a case fail now and then.
+  const fs::path files = fs::temp_directory_path() / ("openfab_bad_input_" + std::to_string(::getpid()));
+  fs::create_directories(files);
+  static const struct Removed {
+    fs::path folder;
+    ~Removed() {
+      std::error_code ignored;
+      fs::remove_all(folder, ignored);
+    }
+  } removed{files};
+  const std::string garbage = (files / "openfab_garbage.obj").string();
   writeText(garbage, "v 1 2\nf 1 2 3 4 5\nthis is not an obj file\n");
-  const std::string broken = (fs::temp_directory_path() / "openfab_broken.ofl").string();
+  const std::string broken = (files / "openfab_broken.ofl").string();
   writeText(broken, "fablet Broken {\n  @Volume(@varying { VolumeAttributes attr }) {\n    return mc;\n  }\n}\n");
   const std::string marble = std::string(OPENFAB_SAMPLES) + "/fablets/Marble.ofl";
   const std::string postcard = std::string(OPENFAB_SAMPLES) + "/fablets/MagicPostcard.ofl";
