@@ -27,6 +27,13 @@ std::uint32_t computeQueueFamily(VkPhysicalDevice physical) {
   throw NoDeviceError("device has no compute queue");
 }
 
+// What a buffer of `bytes` binds as a whole: at least one texel, as Vulkan
+// forbids empty buffers (a minimal one keeps callers simple), and whole
+// texels, so that a texel view of the whole buffer sees its last words.
+VkDeviceSize boundBytes(std::size_t bytes) {
+  return std::max<VkDeviceSize>((bytes + kTexelBytes - 1) / kTexelBytes * kTexelBytes, kTexelBytes);
+}
+
 // Host-visible and coherent is required (persistent mapping without
 // flushes); cached is preferred because results are read back on the CPU.
 std::uint32_t hostMemoryType(VkPhysicalDevice physical) {
@@ -121,11 +128,11 @@ Device::~Device() {
 }
 
 Buffer Device::createBuffer(std::size_t bytes) {
-  // Vulkan forbids empty buffers; a minimal one keeps callers simple. Whole
-  // texels, so that a texel view of the whole buffer sees its last words.
-  const VkDeviceSize size = std::max<VkDeviceSize>((bytes + kTexelBytes - 1) / kTexelBytes * kTexelBytes, kTexelBytes);
+  const VkDeviceSize size = boundBytes(bytes);
   auto info = vkStruct<VkBufferCreateInfo>(VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO);
-  info.size = size;
+  // A granule of room after the contents, for texel views of whole
+  // granules (texelViewBytes).
+  info.size = size + kTexelViewGranule;
   info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT |
                VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                VK_BUFFER_USAGE_TRANSFER_DST_BIT;
@@ -154,7 +161,7 @@ Buffer Device::createBuffer(std::size_t bytes) {
     vkDestroyBuffer(device_, buffer, nullptr);
     throw;
   }
-  std::memset(mapped, 0, size);
+  std::memset(mapped, 0, info.size);
   return Buffer(device_, buffer, memory, mapped, bytes, lost_);
 }
 
@@ -261,9 +268,16 @@ void Device::dispatch(const ComputePipeline& pipeline, std::span<const BufferBin
   for (std::uint32_t c = 0; c < chunkCount; ++c) {
     for (const BufferBinding& b : bindings) {
       const BindingKind kind = pipeline.bindings()[b.binding];
-      VkDescriptorBufferInfo range{b.buffer->handle(), 0, VK_WHOLE_SIZE};
-      if (b.elementBytes > 0)
-        range = {b.buffer->handle(), chunks[c].first * b.elementBytes, VkDeviceSize(chunks[c].count) * b.elementBytes};
+      // A whole buffer is bound without the room createBuffer leaves after it.
+      VkDescriptorBufferInfo range{b.buffer->handle(), 0, boundBytes(b.buffer->size())};
+      if (b.elementBytes > 0) {
+        range.offset = chunks[c].first * b.elementBytes;
+        range.range = kind == BindingKind::UniformTexel
+                          ? texelViewBytes(chunks[c].count, b.elementBytes,
+                                           boundBytes(b.buffer->size()) + kTexelViewGranule - range.offset,
+                                           limits.maxTexelBufferBytes)
+                          : VkDeviceSize(chunks[c].count) * b.elementBytes;
+      }
       auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);
       write.dstSet = sets[c];
       write.dstBinding = b.binding;

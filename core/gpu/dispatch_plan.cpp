@@ -35,4 +35,11 @@ std::vector<DispatchChunk> planDispatch(std::uint64_t elementCount, std::uint32_
   return chunks;
 }
 
+std::uint64_t texelViewBytes(std::uint32_t count, std::uint32_t elementBytes, std::uint64_t room,
+                             std::uint64_t maxTexelBufferBytes) {
+  const std::uint64_t exact = std::uint64_t(count) * elementBytes;
+  const std::uint64_t whole = (exact + kTexelViewGranule - 1) / kTexelViewGranule * kTexelViewGranule;
+  return whole <= room && whole <= maxTexelBufferBytes ? whole : exact;
+}
+
 }  // namespace openfab::gpu

@@ -1,5 +1,7 @@
 #include "core/gpu/dispatch_plan.h"
 
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "core/gpu/gpu_error.h"
@@ -71,6 +73,27 @@ TEST(DispatchPlan, EmptyDispatchHasNoChunks) { EXPECT_TRUE(planDispatch(0, 64, {
 TEST(DispatchPlan, RejectsElementsThatCannotFit) {
   const ElementBuffer bytes[] = {{4096}};
   EXPECT_THROW(planDispatch(10, 64, bytes, {1u << 16, 16, 65535}), GpuError);
+}
+
+// lavapipe compiles a kernel again for each value of bits 8-15 of a texel
+// view's size, so views span whole granules wherever the buffer has room.
+TEST(DispatchPlan, TexelViewsSpanWholeGranules) {
+  const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
+  for (std::uint32_t count : {1u, 1000u, 4096u, 60842u, 262144u, 300000u}) {
+    const std::uint64_t bytes = texelViewBytes(count, 16, std::uint64_t(count) * 16 + kTexelViewGranule, max);
+    EXPECT_EQ(bytes % kTexelViewGranule, 0u) << count;
+    EXPECT_GE(bytes, std::uint64_t(count) * 16) << count;
+    EXPECT_LT(bytes, std::uint64_t(count) * 16 + kTexelViewGranule) << count;
+  }
+  EXPECT_EQ(texelViewBytes(1000, 32, 1u << 20, max), kTexelViewGranule);
+}
+
+TEST(DispatchPlan, TexelViewsStayExactWhereAGranuleDoesNotFit) {
+  const std::uint64_t max = std::numeric_limits<std::uint64_t>::max();
+  // Past the buffer's memory, or past the device's texel view limit.
+  EXPECT_EQ(texelViewBytes(1000, 16, 16000, max), 16000u);
+  EXPECT_EQ(texelViewBytes(1000, 16, kTexelViewGranule - 16, max), 16000u);
+  EXPECT_EQ(texelViewBytes(1000, 16, 1u << 20, 32768), 16000u);
 }
 
 }  // namespace
