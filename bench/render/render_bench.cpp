@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -108,6 +109,11 @@ int run(int argc, char** argv) {
   app.add_option("--slices", slices1, "Render only slices A..B (1-based, inclusive), to profile one height of a large print")
       ->delimiter(':');
   CLI11_PARSE(app, argc, argv);
+  // Compiled in memory is a fablet's first render, so the driver's own
+  // shader cache must not hold its kernels from an earlier run either
+  // (Mesa keeps lavapipe's compiled kernels in ~/.cache/mesa_shader_cache:
+  // with it, runs after the first left out the driver's compile).
+  if (fabletCache.empty()) setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
 
   using namespace openfab;
   // Times count from here, before the world is read, as `openfab render`'s do.

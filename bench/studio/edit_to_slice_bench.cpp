@@ -11,6 +11,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -63,6 +64,10 @@ nlohmann::json summary(std::vector<double> ms) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Every iteration is a new edit, whose kernels the driver compiles: its
+  // shader cache (Mesa's, in ~/.cache/mesa_shader_cache) would hold them
+  // from an earlier run of this benchmark, whose edits are the same.
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   QCoreApplication app(argc, argv);
   const std::string out = argc > 1 ? argv[1] : "";
   const std::string fablet = readText(std::string(OPENFAB_SOURCE_DIR) + "/samples/fablets/Marble.ofl");
