@@ -37,7 +37,9 @@ struct PipelineDescription {
   std::vector<std::uint32_t> spirv;
   std::vector<BindingKind> bindings;
   std::uint32_t pushConstantBytes = kDispatchHeaderBytes;  // header included
-  std::uint32_t localSize = 64;  // specialisation constant 0 = local_size_x_id 0
+  // Specialisation constant 0 = local_size_x_id 0; 0 leaves it to
+  // Device::pipeline, which picks the device's.
+  std::uint32_t localSize = 0;
 
   // The exact content, so the cache can never confuse two pipelines.
   std::string cacheKey() const;

@@ -166,6 +166,16 @@ Buffer Device::createBuffer(std::size_t bytes) {
 }
 
 std::shared_ptr<const ComputePipeline> Device::pipeline(const PipelineDescription& description) {
+  if (description.localSize == 0) {
+    // Workgroups of 256 where the device allows: llvmpipe (lavapipe) pays
+    // for each workgroup it starts, and the Marble volume phase ran at 32.2
+    // M voxels/s in groups of 256 against 31.2-31.4 in groups of 64 (2-core
+    // EPYC, alternating runs). A multiple of 4 keeps the surface kernel's
+    // 2x2 quads whole.
+    PipelineDescription sized = description;
+    sized.localSize = std::min({256u, info_.maxComputeWorkGroupInvocations, info_.maxComputeWorkGroupSize[0]}) / 4 * 4;
+    return pipeline(sized);
+  }
   std::string key = description.cacheKey();
   std::lock_guard lock(pipelineMutex_);
   auto found = pipelines_.find(key);

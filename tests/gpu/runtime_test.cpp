@@ -1,6 +1,7 @@
 // The Vulkan runtime on the test device (lavapipe in CI): chunked
 // dispatches across the workgroup-count and storage-range limits, texel
 // inputs, push constants and uniforms, the pipeline cache, and its errors.
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -144,6 +145,14 @@ TEST(Runtime, PipelinesAreCachedByContent) {
   EXPECT_EQ(a.get(), b.get());
   EXPECT_NE(a.get(), c.get());
   EXPECT_EQ(c->localSize(), 128u);
+  // Left to the device: groups of 256 where it allows them, the same
+  // pipeline as one that names that size.
+  auto chosen = device.pipeline(indexPipeline(0));
+  const DeviceInfo& info = device.info();
+  const std::uint32_t expected =
+      std::min({256u, info.maxComputeWorkGroupInvocations, info.maxComputeWorkGroupSize[0]}) / 4 * 4;
+  EXPECT_EQ(chosen->localSize(), expected);
+  EXPECT_EQ(chosen.get(), device.pipeline(indexPipeline(expected)).get());
 }
 
 TEST(Runtime, MismatchedBindingsAreRejected) {
