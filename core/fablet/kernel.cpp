@@ -71,7 +71,7 @@ void Kernel::run(std::uint32_t count, std::span<const std::byte> push) {
 
 std::size_t Kernel::bytes() const {
   std::size_t total = 0;
-  for (const auto& b : buffers_) total += b.size();
+  for (const auto& b : buffers_) total += b.memoryBytes();
   return total;
 }
 

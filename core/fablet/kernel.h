@@ -36,6 +36,7 @@ class Kernel {
   // fablet, the phase and the element.
   void run(std::uint32_t count, std::span<const std::byte> push = {});
 
+  // The device memory its buffers hold.
   std::size_t bytes() const;
 
  private:

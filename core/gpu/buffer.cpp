@@ -5,8 +5,9 @@
 namespace openfab::gpu {
 
 Buffer::Buffer(VkDevice device, VkBuffer buffer, VkDeviceMemory memory, void* mapped, std::size_t bytes,
-               std::shared_ptr<const std::atomic<bool>> busy)
-    : device_(device), buffer_(buffer), memory_(memory), mapped_(mapped), bytes_(bytes), busy_(std::move(busy)) {}
+               std::size_t memoryBytes, std::shared_ptr<const std::atomic<bool>> busy)
+    : device_(device), buffer_(buffer), memory_(memory), mapped_(mapped), bytes_(bytes), memoryBytes_(memoryBytes),
+      busy_(std::move(busy)) {}
 
 Buffer::~Buffer() { release(); }
 
@@ -16,6 +17,7 @@ Buffer::Buffer(Buffer&& other) noexcept
       memory_(std::exchange(other.memory_, VK_NULL_HANDLE)),
       mapped_(std::exchange(other.mapped_, nullptr)),
       bytes_(std::exchange(other.bytes_, 0)),
+      memoryBytes_(std::exchange(other.memoryBytes_, 0)),
       busy_(std::move(other.busy_)) {}
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
@@ -26,6 +28,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     mapped_ = std::exchange(other.mapped_, nullptr);
     bytes_ = std::exchange(other.bytes_, 0);
+    memoryBytes_ = std::exchange(other.memoryBytes_, 0);
     busy_ = std::move(other.busy_);
   }
   return *this;

@@ -20,8 +20,10 @@ class Buffer {
   // Use Device::createBuffer. `busy` is the device's flag that a timed-out
   // dispatch may still be writing: then release waits for the device first,
   // so the memory is never freed under a running kernel.
+  // `memoryBytes`: what the buffer's memory takes, its contents and the
+  // room the device keeps after them.
   Buffer(VkDevice device, VkBuffer buffer, VkDeviceMemory memory, void* mapped, std::size_t bytes,
-         std::shared_ptr<const std::atomic<bool>> busy);
+         std::size_t memoryBytes, std::shared_ptr<const std::atomic<bool>> busy);
   ~Buffer();
   Buffer(Buffer&& other) noexcept;
   Buffer& operator=(Buffer&& other) noexcept;
@@ -30,6 +32,8 @@ class Buffer {
 
   VkBuffer handle() const { return buffer_; }
   std::size_t size() const { return bytes_; }
+  // The memory it holds, for the engine's ledger.
+  std::size_t memoryBytes() const { return memoryBytes_; }
   std::span<std::byte> bytes() { return {static_cast<std::byte*>(mapped_), bytes_}; }
   std::span<const std::byte> bytes() const { return {static_cast<const std::byte*>(mapped_), bytes_}; }
   // The mapped contents viewed as an array of T (size() / sizeof(T) elements).
@@ -50,6 +54,7 @@ class Buffer {
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   void* mapped_ = nullptr;
   std::size_t bytes_ = 0;
+  std::size_t memoryBytes_ = 0;
   std::shared_ptr<const std::atomic<bool>> busy_;
 };
 

@@ -162,7 +162,7 @@ Buffer Device::createBuffer(std::size_t bytes) {
     throw;
   }
   std::memset(mapped, 0, info.size);
-  return Buffer(device_, buffer, memory, mapped, bytes, lost_);
+  return Buffer(device_, buffer, memory, mapped, bytes, needs.size, lost_);
 }
 
 std::shared_ptr<const ComputePipeline> Device::pipeline(const PipelineDescription& description) {
@@ -279,12 +279,12 @@ void Device::dispatch(const ComputePipeline& pipeline, std::span<const BufferBin
     for (const BufferBinding& b : bindings) {
       const BindingKind kind = pipeline.bindings()[b.binding];
       // A whole buffer is bound without the room createBuffer leaves after it.
-      VkDescriptorBufferInfo range{b.buffer->handle(), 0, boundBytes(b.buffer->size())};
+      const VkDeviceSize whole = boundBytes(b.buffer->size());
+      VkDescriptorBufferInfo range{b.buffer->handle(), 0, whole};
       if (b.elementBytes > 0) {
         range.offset = chunks[c].first * b.elementBytes;
         range.range = kind == BindingKind::UniformTexel
-                          ? texelViewBytes(chunks[c].count, b.elementBytes,
-                                           boundBytes(b.buffer->size()) + kTexelViewGranule - range.offset,
+                          ? texelViewBytes(chunks[c].count, b.elementBytes, whole + kTexelViewGranule - range.offset,
                                            limits.maxTexelBufferBytes)
                           : VkDeviceSize(chunks[c].count) * b.elementBytes;
       }
