@@ -86,6 +86,13 @@ class PrintSession::Impl {
     for (const auto& o : objects_) ledger_.add(o.bytes());
     extent_ = printExtent(objects_);
     if (extent_.voxels.empty()) throw InputError(label(), "the print is empty: no object covers a voxel centre");
+    // The stages of the first layer's objects compile their kernels beside
+    // the support pass (lavapipe compiles at the first dispatch, 140 ms
+    // for the Amber's): the 12-inch amber's first slice, compiled fresh,
+    // came 45-125 ms sooner (three alternating pairs). Only theirs, since compiling a kernel the
+    // first slab does not run took that core from the work before it.
+    for (auto& o : objects_)
+      if (o.bounds.layerLo == extent_.voxels.layerLo) o.stage->compileAhead();
 
     slab_.columns = extent_.voxels.colHi - extent_.voxels.colLo;
     slab_.rows = extent_.voxels.rowHi - extent_.voxels.rowLo;

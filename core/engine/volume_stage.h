@@ -36,6 +36,10 @@ class VolumeStage {
   // Memory the stage holds for the whole render (kernel buffers, nearest-
   // surface structures), for the engine's memory ledger.
   virtual std::size_t bytes() const { return 0; }
+  // Starts whatever must happen before the first evaluate() and can run
+  // beside the work before it (a fablet: the driver's compile of its
+  // kernel); evaluate() waits for it.
+  virtual void compileAhead() {}
   // The object's surface phase when its fablet displaces the surface: one
   // binding gives the engine both of a fablet's phases.
   virtual tessellate::SurfacePhase* surfacePhase() { return nullptr; }

@@ -91,6 +91,8 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
   if (inChunk > 0) flush();
 }
 
+void FabletVolumeStage::compileAhead() { kernel_->compileAhead(); }
+
 void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piece& piece,
                                     tessellate::SurfacePoint* bases) {
   const engine::VoxelSpan& span = batch.spans[piece.span];

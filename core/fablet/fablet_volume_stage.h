@@ -60,6 +60,7 @@ class FabletVolumeStage final : public engine::VolumeStage {
   // (their caches grow while streaming, up to about two cell layers over
   // the object's footprint and a fixed cap of displaced patches).
   std::size_t bytes() const override;
+  void compileAhead() override;
   tessellate::SurfacePhase* surfacePhase() override { return displacement_.get(); }
   const NearestUse& nearestUse() const { return use_; }
 

@@ -40,6 +40,14 @@ Kernel::Kernel(std::shared_ptr<gpu::Device> device, const openfl::CompiledFablet
   }
 }
 
+Kernel::~Kernel() {
+  if (compiled_.valid()) compiled_.wait();
+}
+
+void Kernel::compileAhead() {
+  if (!compiled_.valid()) compiled_ = std::async(std::launch::async, [this] { device_->compile(*pipeline_, bindings_); });
+}
+
 int Kernel::index(const std::string& role) const {
   for (std::size_t i = 0; i < roles_.size(); ++i)
     if (roles_[i] == role) return static_cast<int>(i);
@@ -62,6 +70,7 @@ std::span<std::uint32_t> Kernel::words(const std::string& role) {
 void Kernel::run(std::uint32_t count, std::span<const std::byte> push) {
   if (count > capacity_) throw std::logic_error("kernel dispatch larger than its buffers");
   if (count == 0) return;
+  if (compiled_.valid()) compiled_.get();  // its failure (a lost device) is this run's
   auto status = words("status");
   status[0] = 0;
   status[1] = ~0u;

@@ -5,6 +5,7 @@
 // elements, so a kernel's memory is known when it is made and does not grow
 // with the print; callers run larger batches chunk by chunk.
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <span>
 #include <string>
@@ -24,6 +25,11 @@ class Kernel {
   // buffer.
   Kernel(std::shared_ptr<gpu::Device> device, const openfl::CompiledFablet& fablet, const std::string& phase,
          std::size_t elementCapacity, std::span<const std::uint8_t> uniforms, std::span<const std::uint32_t> texels);
+  // A compile in flight reads the buffers and bindings in place; it ends
+  // before they go.
+  Kernel(const Kernel&) = delete;
+  Kernel& operator=(const Kernel&) = delete;
+  ~Kernel();
 
   std::size_t capacity() const { return capacity_; }
   // Words per element of a per-element role.
@@ -35,6 +41,10 @@ class Kernel {
   // Throws the InputError of a runaway loop or an overfull voxel, naming the
   // fablet, the phase and the element.
   void run(std::uint32_t count, std::span<const std::byte> push = {});
+
+  // Starts the driver's compile of the pipeline on another thread
+  // (gpu::Device::compile); run() waits for it.
+  void compileAhead();
 
   // The device memory its buffers hold.
   std::size_t bytes() const;
@@ -51,6 +61,7 @@ class Kernel {
   std::vector<std::uint32_t> elementWords_;
   std::vector<gpu::Buffer> buffers_;
   std::vector<gpu::BufferBinding> bindings_;
+  std::future<void> compiled_;
 };
 
 }  // namespace openfab::fablet

@@ -253,8 +253,21 @@ void Device::dispatch(const ComputePipeline& pipeline, std::span<const BufferBin
   const DispatchLimits limits{info_.maxStorageBufferRange, info_.minStorageBufferOffsetAlignment,
                               info_.maxComputeWorkGroupCount[0], info_.maxTexelBufferElements * kTexelBytes,
                               info_.minTexelBufferOffsetAlignment};
-  const std::vector<DispatchChunk> chunks = planDispatch(elementCount, pipeline.localSize(), elementBuffers, limits);
+  submit(pipeline, bindings, planDispatch(elementCount, pipeline.localSize(), elementBuffers, limits), push);
+}
 
+void Device::compile(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings) {
+  checkBindings(pipeline, bindings, 1);
+  // One element's chunk of no workgroups: nothing runs, but the driver
+  // compiles the kernel for the views a chunk binds (whole granules, so
+  // those of every later chunk).
+  const std::vector<std::byte> push(pipeline.pushConstantBytes() - kDispatchHeaderBytes);
+  submit(pipeline, bindings, {{0, 1, 0}}, push);
+}
+
+void Device::submit(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
+                    const std::vector<DispatchChunk>& chunks, std::span<const std::byte> push) {
+  const std::uint64_t maxTexelBufferBytes = info_.maxTexelBufferElements * kTexelBytes;
   std::lock_guard lock(dispatchMutex_);
   if (lost_->load()) throw GpuError("the device " + info_.name + " is unusable after an earlier dispatch timed out");
   const auto chunkCount = std::uint32_t(chunks.size());
@@ -285,7 +298,7 @@ void Device::dispatch(const ComputePipeline& pipeline, std::span<const BufferBin
         range.offset = chunks[c].first * b.elementBytes;
         range.range = kind == BindingKind::UniformTexel
                           ? texelViewBytes(chunks[c].count, b.elementBytes, whole + kTexelViewGranule - range.offset,
-                                           limits.maxTexelBufferBytes)
+                                           maxTexelBufferBytes)
                           : VkDeviceSize(chunks[c].count) * b.elementBytes;
       }
       auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);

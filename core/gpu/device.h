@@ -20,6 +20,7 @@
 
 #include "core/gpu/buffer.h"
 #include "core/gpu/compute_pipeline.h"
+#include "core/gpu/dispatch_plan.h"
 #include "core/gpu/device_info.h"
 #include "core/gpu/instance.h"
 
@@ -60,12 +61,19 @@ class Device {
   void dispatch(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
                 std::uint64_t elementCount, std::span<const std::byte> push = {});
 
+  // Has the driver compile `pipeline` for these bindings now, running none
+  // of it: lavapipe compiles a kernel when it is first dispatched.
+  void compile(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings);
+
   // Longest a dispatch may run before it is reported as a runaway.
   void setDispatchTimeout(std::chrono::milliseconds timeout) { timeout_ = timeout; }
 
  private:
   void checkBindings(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
                      std::uint64_t elementCount) const;
+  // Records the chunks' dispatches, submits them and waits.
+  void submit(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
+              const std::vector<DispatchChunk>& chunks, std::span<const std::byte> push);
   // Descriptors of each BindingKind, indexed by the kind.
   using DescriptorCounts = std::array<std::uint32_t, kBindingKinds>;
   void reserveDescriptorSets(std::uint32_t sets, const DescriptorCounts& descriptors);

@@ -128,6 +128,30 @@ TEST(Runtime, TexelInputsAreViewedPerChunk) {
   EXPECT_THROW(device.dispatch(*pipeline, ragged, 4), std::invalid_argument);
 }
 
+TEST(Runtime, CompilingAheadRunsNothing) {
+  Device& device = testDevice();
+  PipelineDescription d;
+  d.spirv = compileGlslCompute(kTexelKernel, standardShaderDir());
+  d.bindings = {BindingKind::UniformTexel, BindingKind::Storage};
+  auto pipeline = device.pipeline(d);
+  const std::uint64_t n = 1000;
+  Buffer in = device.createBuffer(n * sizeof(glm::uvec4));
+  Buffer out = device.createBuffer(n * sizeof(glm::uvec4));
+  auto inputs = in.as<glm::uvec4>();
+  for (std::uint64_t i = 0; i < n; ++i) inputs[i] = glm::uvec4(1, 2, 3, 4);
+  const BufferBinding bindings[] = {{0, &in, sizeof(glm::uvec4)}, {1, &out, sizeof(glm::uvec4)}};
+  device.compile(*pipeline, bindings);
+  auto results = out.as<const glm::uvec4>();
+  EXPECT_EQ(std::count(results.begin(), results.end(), glm::uvec4(0)), std::ptrdiff_t(n));
+  // The dispatch after it runs the compiled kernel.
+  device.dispatch(*pipeline, bindings, n);
+  for (std::uint64_t i = 0; i < n; ++i) EXPECT_EQ(results[i], glm::uvec4(4, 3, 2, 1 + i)) << i;
+  // A binding that holds no element is refused, as by a dispatch.
+  Buffer small = device.createBuffer(8);
+  const BufferBinding tooSmall[] = {{0, &in, sizeof(glm::uvec4)}, {1, &small, 32}};
+  EXPECT_THROW(device.compile(*pipeline, tooSmall), std::invalid_argument);
+}
+
 TEST(Runtime, ConcurrentDispatchesFromSeveralThreads) {
   // The engine thread and others may share one device; each dispatch must
   // see only its own buffers.

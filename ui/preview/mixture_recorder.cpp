@@ -14,6 +14,7 @@ class RecordingStage final : public engine::VolumeStage {
   int maxMaterials() const override { return inner_->maxMaterials(); }
   std::uint64_t possibleSlots() const override { return inner_->possibleSlots(); }
   std::size_t bytes() const override { return inner_->bytes(); }
+  void compileAhead() override { inner_->compileAhead(); }
   tessellate::SurfacePhase* surfacePhase() override { return inner_->surfacePhase(); }
   void evaluate(const engine::VolumeBatch& batch, engine::MixtureGrid& out) override {
     inner_->evaluate(batch, out);
