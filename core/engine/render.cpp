@@ -89,8 +89,9 @@ class PrintSession::Impl {
     // The stages of the first layer's objects compile their kernels beside
     // the support pass (lavapipe compiles at the first dispatch, 140 ms
     // for the Amber's): the 12-inch amber's first slice, compiled fresh,
-    // came 45-125 ms sooner (three alternating pairs). Only theirs, since compiling a kernel the
-    // first slab does not run took that core from the work before it.
+    // came 45-125 ms sooner (three alternating pairs). Only theirs, since
+    // compiling a kernel the first slab does not run took that core from
+    // the work before it.
     for (auto& o : objects_)
       if (o.bounds.layerLo == extent_.voxels.layerLo) o.stage->compileAhead();
 

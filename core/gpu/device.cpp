@@ -206,7 +206,7 @@ void Device::checkBindings(const ComputePipeline& pipeline, std::span<const Buff
     // What a whole-buffer binding of this kind may hold, and the limit's name.
     const auto [range, limit] =
         kind == BindingKind::Uniform        ? std::pair{info_.maxUniformBufferRange, "maxUniformBufferRange"}
-        : kind == BindingKind::UniformTexel ? std::pair{info_.maxTexelBufferElements * kTexelBytes, "maxTexelBufferElements"}
+        : kind == BindingKind::UniformTexel ? std::pair{maxTexelBufferBytes(), "maxTexelBufferElements"}
                                             : std::pair{info_.maxStorageBufferRange, "maxStorageBufferRange"};
     if (b.buffer->size() > range)
       throw GpuError(name + " of " + std::to_string(b.buffer->size()) + " bytes exceeds the device's " + limit);
@@ -251,7 +251,7 @@ void Device::dispatch(const ComputePipeline& pipeline, std::span<const BufferBin
   for (const BufferBinding& b : bindings)
     elementBuffers.push_back({b.elementBytes, pipeline.bindings()[b.binding] == BindingKind::UniformTexel});
   const DispatchLimits limits{info_.maxStorageBufferRange, info_.minStorageBufferOffsetAlignment,
-                              info_.maxComputeWorkGroupCount[0], info_.maxTexelBufferElements * kTexelBytes,
+                              info_.maxComputeWorkGroupCount[0], maxTexelBufferBytes(),
                               info_.minTexelBufferOffsetAlignment};
   submit(pipeline, bindings, planDispatch(elementCount, pipeline.localSize(), elementBuffers, limits), push);
 }
@@ -267,7 +267,6 @@ void Device::compile(const ComputePipeline& pipeline, std::span<const BufferBind
 
 void Device::submit(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
                     const std::vector<DispatchChunk>& chunks, std::span<const std::byte> push) {
-  const std::uint64_t maxTexelBufferBytes = info_.maxTexelBufferElements * kTexelBytes;
   std::lock_guard lock(dispatchMutex_);
   if (lost_->load()) throw GpuError("the device " + info_.name + " is unusable after an earlier dispatch timed out");
   const auto chunkCount = std::uint32_t(chunks.size());
@@ -298,7 +297,7 @@ void Device::submit(const ComputePipeline& pipeline, std::span<const BufferBindi
         range.offset = chunks[c].first * b.elementBytes;
         range.range = kind == BindingKind::UniformTexel
                           ? texelViewBytes(chunks[c].count, b.elementBytes, whole + kTexelViewGranule - range.offset,
-                                           maxTexelBufferBytes)
+                                           maxTexelBufferBytes())
                           : VkDeviceSize(chunks[c].count) * b.elementBytes;
       }
       auto write = vkStruct<VkWriteDescriptorSet>(VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET);

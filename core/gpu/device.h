@@ -69,6 +69,8 @@ class Device {
   void setDispatchTimeout(std::chrono::milliseconds timeout) { timeout_ = timeout; }
 
  private:
+  // The most bytes a texel buffer view may span.
+  std::uint64_t maxTexelBufferBytes() const { return info_.maxTexelBufferElements * kTexelBytes; }
   void checkBindings(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
                      std::uint64_t elementCount) const;
   // Records the chunks' dispatches, submits them and waits.
