@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QSignalSpy>
 #include <QTest>
+#include <QWindow>
 
 #include "tests/ui/gui_test_support.h"
 #include "ui/vtk/slice_image_view.h"
@@ -54,13 +55,18 @@ class VtkViewsTest : public QObject {
     view.setImage(40, 40, halfRedHalfBlue(40, 40));
     view.grabFramebuffer();
     QSignalSpy spy(&view, &SliceImageView::voxelHovered);
+    // The pointer moves through the window's QPA events, the path real
+    // motion takes. QTest's widget overload instead warps the X cursor,
+    // which makes no motion event when the cursor is already there and
+    // once made none at all in CI.
+    QWindow* window = view.windowHandle();
     // The fitted image spans the square view; its centre is voxel (20, 20)
     // give or take the half-voxel border, and y grows upwards.
-    QTest::mouseMove(&view, QPoint(200, 200));
+    QTest::mouseMove(window, QPoint(200, 200));
     QTRY_VERIFY(spy.count() > 0);
     const int x = spy.last().at(0).toInt(), y = spy.last().at(1).toInt();
     QVERIFY2(std::abs(x - 20) <= 1 && std::abs(y - 20) <= 1, qPrintable(QString("%1,%2").arg(x).arg(y)));
-    QTest::mouseMove(&view, QPoint(200, 30));
+    QTest::mouseMove(window, QPoint(200, 30));
     QTRY_VERIFY(spy.last().at(1).toInt() > 30);
   }
 
