@@ -126,7 +126,6 @@ const tessellate::Patch& DisplacedNearest::patch(std::uint32_t id) const {
 
 void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   ++generation_;
-  const auto byRows = [](const glm::ivec3& a, const glm::ivec3& b) { return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x); };
   // Flat queries start at the centres of the voxels' cells and reach at
   // most reach_ (with slack) from them; a cell more of margin covers
   // rounding.
@@ -137,7 +136,8 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
     coverHeights(grid_.cellCentre(*lowest >> OctantGrid::kCellBits).z - margin,
                  grid_.cellCentre(*highest >> OctantGrid::kCellBits).z + margin);
   }
-  const std::vector<glm::ivec3> made = grid_.admit(voxels);
+  const OctantGrid::Admitted admitted = grid_.admit(voxels);
+  const std::vector<glm::ivec3>& made = admitted.made;
 
   // 1. Each new cell's flat candidates. The nearest displaced point P of a
   //    voxel p within R (the cell radius) of the centre c is within
@@ -156,11 +156,6 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
 
   // 2. Displace what the chunk reaches: the new cells' flat lists and
   //    what the cells made before keep.
-  std::vector<glm::ivec3> cells;
-  cells.reserve(voxels.size());
-  for (const glm::ivec3& v : voxels) cells.push_back(v >> OctantGrid::kCellBits);
-  std::sort(cells.begin(), cells.end(), byRows);
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
   std::vector<std::uint32_t> missing;
   auto need = [&](std::uint32_t id) {
     if (lastUsed_[id] == generation_) return;
@@ -169,8 +164,8 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   };
   for (const auto& list : flat)
     for (const NearestSurface::Candidate& c : list) need(c.triangle);
-  for (const glm::ivec3& cell : cells)
-    for (std::uint32_t id : grid_.cell(cell).reach) need(id);
+  for (const OctantGrid::Cell* cell : admitted.cells)
+    for (std::uint32_t id : cell->reach) need(id);
   std::sort(missing.begin(), missing.end());
   // Patches this chunk does not need make room before each batch comes
   // in: evicting only after the whole chunk let a chunk reaching a new
@@ -210,8 +205,8 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
   // 4. From here on the chunk needs only what its narrowed lists keep; the
   //    rest of the flat candidates may go.
   ++generation_;
-  for (const glm::ivec3& cell : cells)
-    for (std::uint32_t id : grid_.cell(cell).reach) lastUsed_[id] = generation_;
+  for (const OctantGrid::Cell* cell : admitted.cells)
+    for (std::uint32_t id : cell->reach) lastUsed_[id] = generation_;
   evict();
 }
 

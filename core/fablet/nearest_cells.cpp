@@ -19,7 +19,7 @@ NearestCells::NearestCells(const NearestSurface& surface, const voxel::VoxelFram
     : surface_(surface), grid_(frame), exactness_(exactness) {}
 
 void NearestCells::prepare(std::span<const glm::ivec3> voxels) {
-  const std::vector<glm::ivec3> made = grid_.admit(voxels);
+  const std::vector<glm::ivec3> made = grid_.admit(voxels).made;
   grid_.forRows(made, [&](std::size_t i, float& bound) { build(made[i], bound); });
 }
 

@@ -24,33 +24,44 @@ glm::vec3 OctantGrid::cellCentre(const glm::ivec3& c) const {
   return voxelCentre((c << kCellBits) + glm::ivec3(1 << (kCellBits - 1))) - 0.5f * glm::vec3(frame_.voxelSizeMm);
 }
 
-std::vector<glm::ivec3> OctantGrid::admit(std::span<const glm::ivec3> voxels) {
-  std::vector<glm::ivec3> made;
-  if (voxels.empty()) return made;
+OctantGrid::Admitted OctantGrid::admit(std::span<const glm::ivec3> voxels) {
+  Admitted out;
+  if (voxels.empty()) return out;
+  ++admits_;
   int lowest = voxels.front().z >> kCellBits, highest = lowest;
   const glm::vec3 half = 0.5f * glm::vec3(frame_.voxelSizeMm);
   for (const glm::ivec3& v : voxels) {
     const glm::ivec3 c = v >> kCellBits;
     lowest = std::min(lowest, c.z);
     highest = std::max(highest, c.z);
-    if (cells_.contains(key(c))) continue;
-    Cell& cell = cells_[key(c)];
-    for (int o = 0; o < 8; ++o) {
-      const glm::ivec3 corner = (c << kCellBits) + glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1) * (1 << (kCellBits - 1));
-      cell.octants[o].centre = voxelCentre(corner + glm::ivec3(1 << (kCellBits - 2))) - half;
+    const auto [entry, made] = cells_.try_emplace(key(c));
+    Cell& cell = entry->second;
+    if (made) {
+      for (int o = 0; o < 8; ++o) {
+        const glm::ivec3 corner =
+            (c << kCellBits) + glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1) * (1 << (kCellBits - 1));
+        cell.octants[o].centre = voxelCentre(corner + glm::ivec3(1 << (kCellBits - 2))) - half;
+      }
+      out.made.push_back(c);
     }
-    made.push_back(c);
+    if (cell.admittedIn != admits_) {
+      cell.admittedIn = admits_;
+      out.cells.push_back(&cell);
+    }
   }
   // A stream never comes back below its voxels; cells above them exist
   // only when a caller (the slice preview) moves down, and would stay.
-  std::erase_if(cells_, [&](const auto& entry) {
-    const int z = int(entry.first >> 42) - (1 << 20);
-    return z < lowest || z > highest;
-  });
-  std::sort(made.begin(), made.end(), [](const glm::ivec3& a, const glm::ivec3& b) {
+  // Every cell listed lies within [lowest, highest], so none is dropped.
+  if (heldLo_ < lowest || heldHi_ > highest)
+    std::erase_if(cells_, [&](const auto& entry) {
+      const int z = int(entry.first >> 42) - (1 << 20);
+      return z < lowest || z > highest;
+    });
+  heldLo_ = lowest, heldHi_ = highest;
+  std::sort(out.made.begin(), out.made.end(), [](const glm::ivec3& a, const glm::ivec3& b) {
     return std::tie(a.z, a.y, a.x) < std::tie(b.z, b.y, b.x);
   });
-  return made;
+  return out;
 }
 
 void OctantGrid::forRows(const std::vector<glm::ivec3>& cells,

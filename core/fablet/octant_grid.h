@@ -12,6 +12,7 @@
 // the cells above too.
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <span>
 #include <unordered_map>
@@ -48,14 +49,24 @@ class OctantGrid {
     // Every primitive some octant lists, for callers that must keep them
     // available (displaced_nearest.h); empty otherwise.
     std::vector<std::uint32_t> reach;
+    // The admit() call that last listed the cell (OctantGrid's own count).
+    std::uint64_t admittedIn = 0;
+  };
+  struct Admitted {
+    // The new cells in rows along x (sorted by z, y, x), their octant
+    // centres set.
+    std::vector<glm::ivec3> made;
+    // Every cell of the voxels, new or not, once each in the order the
+    // voxels first reach them. The entries stay where they are until a
+    // later admit() drops them.
+    std::vector<Cell*> cells;
   };
 
   explicit OctantGrid(const voxel::VoxelFrame& frame);
 
   // Adds the missing cells of `voxels` (build-volume indices) and drops
-  // the cells below the lowest of them and above the highest. Returns the new cells in rows
-  // along x (sorted by z, y, x), their octant centres set.
-  std::vector<glm::ivec3> admit(std::span<const glm::ivec3> voxels);
+  // the cells below the lowest of them and above the highest.
+  Admitted admit(std::span<const glm::ivec3> voxels);
 
   // Calls build(i, bound) for every cell cells[i] (as admit() gives
   // them), rows in parallel. Along a row `bound` carries the previous
@@ -111,6 +122,12 @@ class OctantGrid {
   voxel::VoxelFrame frame_;
   float halfDiagonal_;
   std::unordered_map<std::uint64_t, Cell> cells_;
+  // Cell layers that may hold cells: admit() scans the map for cells to
+  // drop only when its voxels leave this range, which a stream does once
+  // every 8 layers (a scan per call was 2 % of the 3-inch Spikes, on one
+  // thread).
+  int heldLo_ = std::numeric_limits<int>::max(), heldHi_ = std::numeric_limits<int>::min();
+  std::uint64_t admits_ = 0;
 };
 
 }  // namespace openfab::fablet
