@@ -165,18 +165,22 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
   return pieces_;
 }
 
-void DisplacedSurface::finishBand(int last) {
+std::size_t DisplacedSurface::finishBand(int last) {
   pieces_.clear();
+  const std::size_t before = cachedBytes_;
   // A patch the stream has not passed reaches into the next band, which
   // would displace it again at once if it went now: it stays, less the
-  // micro triangles below the next band.
-  std::erase_if(active_, [&](ActivePatch& a) {
-    cachedBytes_ -= a.micro.bytes();
-    if (a.micro.lastLayer() <= last) return true;
-    a.micro.dropBelow(last + 1);
-    cachedBytes_ += a.micro.bytes();
-    return false;
+  // micro triangles below the next band. The patches are trimmed in
+  // parallel: on one thread this was 1 % of the 3-inch Spikes, with the
+  // other thread idle.
+  tbb::parallel_for(std::size_t(0), active_.size(), [&](std::size_t i) {
+    voxel::FixedMesh& micro = active_[i].micro;
+    if (micro.lastLayer() > last) micro.dropBelow(last + 1);
   });
+  std::erase_if(active_, [&](const ActivePatch& a) { return a.micro.lastLayer() <= last; });
+  cachedBytes_ = 0;
+  for (const ActivePatch& a : active_) cachedBytes_ += a.micro.bytes();
+  return before > cachedBytes_ ? before - cachedBytes_ : 0;
 }
 
 void DisplacedSurface::displaceInBatches(const std::function<bool(std::vector<tessellate::Patch>&)>& next,

@@ -62,8 +62,8 @@ class DisplacedSurface {
   // until finishBand.
   const std::vector<const voxel::FixedMesh*>& trianglesFor(int first, int last);
   // Called once layers up to `last` are voxelized: drops the patches the
-  // stream has passed.
-  void finishBand(int last);
+  // stream has passed. Returns the bytes of micro geometry it freed.
+  std::size_t finishBand(int last);
 
   // The displaced micro triangles in printer mm, a batch at a time,
   // independent of the stream, of every patch whose reach (its base box

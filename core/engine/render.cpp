@@ -22,6 +22,10 @@ using Clock = std::chrono::steady_clock;
 // The slab working size planSlabs aims at when the budget allows.
 constexpr std::size_t kWorkingSetBytes = std::size_t(256) << 20;
 
+// Micro geometry the displaced bands free before a slab's steps hand the
+// allocator's free pages back (see processSlab).
+constexpr std::size_t kBandTrimBytes = std::size_t(16) << 20;
+
 // An object of the working set, with its sweep over the z-sorted triangles.
 struct ActiveObject {
   PlacedObject* object;
@@ -242,6 +246,7 @@ class PrintSession::Impl {
       // What the slab's transients freed goes back before the next slab,
       // so it does not add to that slab's peak (a few ms a slab).
       returnFreeMemory();
+      bandFreed_ = 0;
 
       done += height;
       layer += height;
@@ -409,12 +414,18 @@ class PrintSession::Impl {
         voxelizeLayer(working, z, s, spans[z]);
       }, tbb::simple_partitioner());
       for (auto& a : working)
-        if (a.object->displaced) a.object->displaced->finishBand(slab_.firstLayer + z1 - 1);
+        if (a.object->displaced) bandFreed_ += a.object->displaced->finishBand(slab_.firstLayer + z1 - 1);
       // The band's passed patches were freed among those it keeps, in
       // blocks too small for the allocator to give back on its own. Handed
-      // back now, the pages do not sit beside the next step's layers: on the
-      // 12-inch insect's wings they were 50 MB of the slab's peak.
-      if (displaced) returnFreeMemory();
+      // back, the pages do not sit beside the next step's layers: on the
+      // 12-inch insect's wings they were 50 MB of the slab's peak. A trim
+      // walks the whole heap and the pages fault in again when reused, so
+      // it waits until the bands have freed kBandTrimBytes: trimming every
+      // step was 1.3 % of the 3-inch Spikes, on one thread.
+      if (bandFreed_ >= kBandTrimBytes) {
+        returnFreeMemory();
+        bandFreed_ = 0;
+      }
     }
 
     for (std::size_t k = 0; k < working.size(); ++k) {
@@ -493,6 +504,7 @@ class PrintSession::Impl {
   std::unique_ptr<dither::Ditherer> ditherer_;
   dither::DitherQuality quality_;
   std::size_t cacheBytes_ = 0;
+  std::size_t bandFreed_ = 0;  // by displaced bands since the last trim
   int heldLayers_ = 0;          // slab layers the ledger holds (holdLayers)
   std::size_t ditherFixed_ = 0;  // what the ditherer holds whatever the slab height
   MixtureGrid mixtures_;
