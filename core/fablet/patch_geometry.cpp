@@ -51,84 +51,106 @@ PatchGeometry::PatchGeometry(std::uint32_t triangle, const std::array<glm::vec3,
   }
   const auto n = static_cast<std::uint32_t>(triangles_.size());
   planes_.resize(n);
-  BuildScratch scratch;
-  scratch.order.resize(n);
-  scratch.spare.resize(n);
-  scratch.keys.resize(n);
-  scratch.centroids.resize(n);
-  scratch.spareCentroids.resize(n);
+  std::vector<glm::vec3> centroids(n);
   for (std::uint32_t i = 0; i < n; ++i) {
     const Corners k = corners(i);
     const glm::vec3 normal = glm::cross(k.b - k.a, k.c - k.a);
     const float length = glm::length(normal);
     planes_[i] = length > 0 ? glm::vec4(normal / length, glm::dot(normal / length, k.a)) : glm::vec4(0.0f);
-    scratch.centroids[i] = (k.a + k.b + k.c) / 3.0f;
-    scratch.order[i] = i;
+    centroids[i] = (k.a + k.b + k.c) / 3.0f;
   }
   nodes_.reserve(2 * (n / kLeafTriangles + 1));
   nodes_.push_back({});
   if (n == 0) return;
-  build(0, 0, n, scratch);
+  const MortonOrder morton = mortonOrder(centroids);
+  build(0, 0, n, morton);
   // The tree was built over positions; put the triangles and their planes
-  // in leaf order once, rather than at every level.
+  // in leaf order once.
   std::vector<std::array<std::uint16_t, 3>> leafTriangles(n);
   std::vector<glm::vec4> leafPlanes(n);
   for (std::uint32_t k = 0; k < n; ++k) {
-    leafTriangles[k] = triangles_[scratch.order[k]];
-    leafPlanes[k] = planes_[scratch.order[k]];
+    leafTriangles[k] = triangles_[morton.order[k]];
+    leafPlanes[k] = planes_[morton.order[k]];
   }
   triangles_ = std::move(leafTriangles);
   planes_ = std::move(leafPlanes);
 }
 
-void PatchGeometry::build(std::uint32_t node, std::uint32_t first, std::uint32_t count, BuildScratch& scratch) {
+PatchGeometry::MortonOrder PatchGeometry::mortonOrder(const std::vector<glm::vec3>& centroids) {
+  // Ten bits per axis, interleaved x, y, z from the top bit down, on one
+  // scale for all three axes: the longest side of the centroids' box
+  // spans them. A patch is nearly flat, and a scale per axis would cut it
+  // across its thin side as often as along the others (its search visited
+  // 11 % more).
+  const auto n = static_cast<std::uint32_t>(centroids.size());
+  glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+  for (const glm::vec3& c : centroids) lo = glm::min(lo, c), hi = glm::max(hi, c);
+  const glm::vec3 extent = hi - lo;
+  const float longest = std::max({extent.x, extent.y, extent.z});
+  // (Capped, so a denormal extent gives no infinite scale: 0 * inf is NaN.)
+  const float scale = longest > 0 ? std::min(1023.0f / longest, 1e30f) : 0.0f;
+  const auto spread = [](std::uint32_t v) {  // 10 bits to every third of 30
+    v = (v | v << 16) & 0x030000ffu;
+    v = (v | v << 8) & 0x0300f00fu;
+    v = (v | v << 4) & 0x030c30c3u;
+    return (v | v << 2) & 0x09249249u;
+  };
+  std::vector<std::uint32_t> codes(n), order(n);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const glm::uvec3 q = glm::uvec3(glm::clamp((centroids[i] - lo) * scale, 0.0f, 1023.0f));
+    codes[i] = spread(q.x) << 2 | spread(q.y) << 1 | spread(q.z);
+    order[i] = i;
+  }
+  // Least significant byte first, each pass stable, so equal codes keep
+  // the triangles' order: the same tree on every run.
+  std::vector<std::uint32_t> spareCodes(n), spareOrder(n);
+  for (int shift = 0; shift < 32; shift += 8) {
+    std::array<std::uint32_t, 257> start{};
+    for (std::uint32_t c : codes) ++start[((c >> shift) & 0xffu) + 1];
+    if (start[1 + ((codes[0] >> shift) & 0xffu)] == n) continue;  // one bucket: already in order
+    for (std::size_t b = 1; b < start.size(); ++b) start[b] += start[b - 1];
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t at = start[(codes[k] >> shift) & 0xffu]++;
+      spareCodes[at] = codes[k];
+      spareOrder[at] = order[k];
+    }
+    codes.swap(spareCodes);
+    order.swap(spareOrder);
+  }
+  return {std::move(codes), std::move(order)};
+}
+
+void PatchGeometry::build(std::uint32_t node, std::uint32_t first, std::uint32_t count, const MortonOrder& morton) {
   const std::uint32_t end = first + count;
   if (count <= kLeafTriangles) {
     glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
     for (std::uint32_t i = first; i < end; ++i) {
-      const Corners k = corners(scratch.order[i]);
+      const Corners k = corners(morton.order[i]);
       lo = glm::min(glm::min(lo, k.a), glm::min(k.b, k.c));
       hi = glm::max(glm::max(hi, k.a), glm::max(k.b, k.c));
     }
     nodes_[node] = {lo, first, hi, count};
     return;
   }
-  glm::vec3 clo(std::numeric_limits<float>::infinity()), chi(-std::numeric_limits<float>::infinity());
-  for (std::uint32_t i = first; i < end; ++i) {
-    clo = glm::min(clo, scratch.centroids[i]);
-    chi = glm::max(chi, scratch.centroids[i]);
+  // Split where the codes' highest differing bit turns on: a plane through
+  // the Morton cell that holds the range, so each child is the part of the
+  // range on one side. Equal codes split in the middle.
+  const std::uint32_t a = morton.codes[first], b = morton.codes[end - 1];
+  std::uint32_t half = count / 2;
+  if (a != b) {
+    const std::uint32_t bit = std::uint32_t(1) << (31 - std::countl_zero(a ^ b));
+    const auto codes = std::span(morton.codes).subspan(first, count);
+    half = static_cast<std::uint32_t>(
+        std::partition_point(codes.begin(), codes.end(), [&](std::uint32_t c) { return (c & bit) == 0; }) -
+        codes.begin());
   }
-
-  // Median split along the centroids' longest side; ties by position keep
-  // the tree the same on every run. A key packs the coordinate's order
-  // above the position, so the selection compares integers (-0 is made +0
-  // first: the floats compare equal and must tie by position).
-  const glm::vec3 extent = chi - clo;
-  const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
-  const auto keys = std::span(scratch.keys).subspan(first, count);
-  for (std::uint32_t i = first; i < end; ++i) {
-    const auto bits = std::bit_cast<std::uint32_t>(scratch.centroids[i][axis] + 0.0f);
-    const std::uint32_t ordered = bits & 0x80000000u ? ~bits : bits | 0x80000000u;
-    keys[i - first] = std::uint64_t(ordered) << 32 | i;
-  }
-  const std::uint32_t half = count / 2;
-  std::nth_element(keys.begin(), keys.begin() + half, keys.end());
-  // The positions' triangles and centroids follow the split.
-  for (std::uint32_t k = 0; k < count; ++k) {
-    const auto from = static_cast<std::uint32_t>(keys[k]);
-    scratch.spare[first + k] = scratch.order[from];
-    scratch.spareCentroids[first + k] = scratch.centroids[from];
-  }
-  std::copy_n(scratch.spare.begin() + first, count, scratch.order.begin() + first);
-  std::copy_n(scratch.spareCentroids.begin() + first, count, scratch.centroids.begin() + first);
-
   // The two children are adjacent: an inner node stores the first. Its box
   // is theirs together (min and max are exact, so it is the box of its
   // triangles' corners).
   const auto child = static_cast<std::uint32_t>(nodes_.size());
   nodes_.resize(nodes_.size() + 2);
-  build(child, first, half, scratch);
-  build(child + 1, first + half, count - half, scratch);
+  build(child, first, half, morton);
+  build(child + 1, first + half, count - half, morton);
   nodes_[node] = {glm::min(nodes_[child].lo, nodes_[child + 1].lo), child,
                   glm::max(nodes_[child].hi, nodes_[child + 1].hi), 0};
 }
@@ -180,6 +202,9 @@ void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolera
     std::uint32_t node;
     float distance2;
   };
+  // A path down the tree has at most 30 splits by code bit and 15 by
+  // count (a patch's 65535 vertices make fewer than 2^17 triangles, four a
+  // leaf), and the stack holds one waiting child per level besides the top.
   Entry stack[64];
   int top = 0;
   stack[top++] = {0, 0.0f};

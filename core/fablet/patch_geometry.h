@@ -92,15 +92,15 @@ class PatchGeometry {
     const auto& t = triangles_[micro];
     return {positions_[t[0]], positions_[t[1]], positions_[t[2]]};
   }
-  // The tree is built over positions: `order` names the triangle at each
-  // position, `centroids` holds the position's centroid, and the keys and
-  // spares are the split's room, allocated once for the whole tree.
-  struct BuildScratch {
-    std::vector<std::uint64_t> keys;
-    std::vector<std::uint32_t> order, spare;
-    std::vector<glm::vec3> centroids, spareCentroids;
+  // The tree is built over positions in the Morton order of the triangles'
+  // centroids: `order` names the triangle at each position, `codes` holds
+  // its code (ascending). One sort replaces a selection at every level
+  // (the median split's build was 7 % of the 3-inch Spikes).
+  struct MortonOrder {
+    std::vector<std::uint32_t> codes, order;
   };
-  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count, BuildScratch& scratch);
+  static MortonOrder mortonOrder(const std::vector<glm::vec3>& centroids);
+  void build(std::uint32_t node, std::uint32_t first, std::uint32_t count, const MortonOrder& morton);
   static float boxDistanceSquared(const glm::vec3& p, const glm::vec3& lo, const glm::vec3& hi) {
     const glm::vec3 d = glm::max(glm::max(lo - p, p - hi), glm::vec3(0.0f));
     return glm::dot(d, d);
