@@ -34,9 +34,9 @@ OctantGrid::Admitted OctantGrid::admit(std::span<const glm::ivec3> voxels) {
     const glm::ivec3 c = v >> kCellBits;
     lowest = std::min(lowest, c.z);
     highest = std::max(highest, c.z);
-    const auto [entry, made] = cells_.try_emplace(key(c));
+    const auto [entry, inserted] = cells_.try_emplace(key(c));
     Cell& cell = entry->second;
-    if (made) {
+    if (inserted) {
       for (int o = 0; o < 8; ++o) {
         const glm::ivec3 corner =
             (c << kCellBits) + glm::ivec3(o & 1, (o >> 1) & 1, (o >> 2) & 1) * (1 << (kCellBits - 1));
