@@ -42,6 +42,8 @@ std::uint32_t segmentsFor(double length, double target) {
 }
 
 void triangulate(const std::array<std::uint32_t, 3>& segments, MicroTriangulation& out) {
+  if (out.segments == segments) return;
+  out.segments = {};  // until it is whole
   out.vertices.clear();
   out.triangles.clear();
   for (std::uint8_t c = 0; c < 3; ++c) {
@@ -53,6 +55,7 @@ void triangulate(const std::array<std::uint32_t, 3>& segments, MicroTriangulatio
   }
   if (segments[0] == 1 && segments[1] == 1 && segments[2] == 1) {
     out.triangles.push_back({0, 1, 2});
+    out.segments = segments;
     return;
   }
 
@@ -120,6 +123,7 @@ void triangulate(const std::array<std::uint32_t, 3>& segments, MicroTriangulatio
     }
   }
   for (int e = 0; e < 3; ++e) zip(edges[e], inner[e], out.triangles);
+  out.segments = segments;
 }
 
 }  // namespace openfab::tessellate

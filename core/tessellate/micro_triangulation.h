@@ -28,13 +28,17 @@ struct MicroVertex {
 struct MicroTriangulation {
   std::vector<MicroVertex> vertices;
   std::vector<std::array<std::uint32_t, 3>> triangles;
+  // The segment counts it was made for (none yet: all zero).
+  std::array<std::uint32_t, 3> segments{};
 };
 
 // Segments an edge of length `length` is cut into so that none is longer
 // than `target` (at least one).
 std::uint32_t segmentsFor(double length, double target);
 
-// Fills `out` (cleared first). Every segment count must be >= 1.
+// Fills `out` (cleared first), unless it already holds the pattern of
+// these segment counts: neighbouring patches of a base triangle mostly
+// share them. Every segment count must be >= 1.
 void triangulate(const std::array<std::uint32_t, 3>& segments, MicroTriangulation& out);
 
 }  // namespace openfab::tessellate

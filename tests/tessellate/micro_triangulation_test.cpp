@@ -19,6 +19,28 @@ double signedArea(const MicroTriangulation& m, const std::array<std::uint32_t, 3
   return 0.5 * ((b[1] - a[1]) * (c[2] - a[2]) - (c[1] - a[1]) * (b[2] - a[2]));
 }
 
+TEST(MicroTriangulation, AReusedScratchGivesWhatAFreshOneGives) {
+  // The scratch keeps the last pattern and is rebuilt when the counts
+  // change: every call must still give the counts' own pattern.
+  const std::array<std::uint32_t, 3> sequence[] = {{3, 1, 2}, {7, 2, 5}, {7, 2, 5}, {7, 3, 5}, {7, 3, 4},
+                                                   {1, 1, 1}, {7, 3, 4}, {5, 7, 2}};
+  MicroTriangulation reused;
+  for (const auto& segments : sequence) {
+    SCOPED_TRACE(testing::Message() << segments[0] << "," << segments[1] << "," << segments[2]);
+    MicroTriangulation fresh;
+    triangulate(segments, fresh);
+    triangulate(segments, reused);
+    ASSERT_EQ(reused.vertices.size(), fresh.vertices.size());
+    for (std::size_t i = 0; i < fresh.vertices.size(); ++i) {
+      EXPECT_EQ(reused.vertices[i].kind, fresh.vertices[i].kind);
+      EXPECT_EQ(reused.vertices[i].index, fresh.vertices[i].index);
+      EXPECT_EQ(reused.vertices[i].step, fresh.vertices[i].step);
+      EXPECT_EQ(reused.vertices[i].weights, fresh.vertices[i].weights);
+    }
+    EXPECT_EQ(reused.triangles, fresh.triangles);
+  }
+}
+
 TEST(MicroTriangulation, TilesThePatchAndCutsEachEdgeIntoItsOwnCount) {
   const std::array<std::uint32_t, 3> cases[] = {{1, 1, 1}, {2, 1, 1}, {2, 2, 2}, {3, 1, 2}, {3, 3, 3},
                                                 {7, 2, 5}, {1, 9, 1}, {16, 16, 16}, {31, 4, 29}};
@@ -48,9 +70,11 @@ TEST(MicroTriangulation, TilesThePatchAndCutsEachEdgeIntoItsOwnCount) {
     }
     EXPECT_EQ(boundary, int(segments[0] + segments[1] + segments[2]));
     // Edge points sit at step / segments along their edge.
-    for (const MicroVertex& v : m.vertices)
-      if (v.kind == MicroVertex::Kind::Edge)
+    for (const MicroVertex& v : m.vertices) {
+      if (v.kind == MicroVertex::Kind::Edge) {
         EXPECT_EQ(v.weights[(v.index + 1) % 3], double(v.step) / segments[v.index]);
+      }
+    }
   }
 }
 
