@@ -80,8 +80,8 @@ PatchGeometry::MortonOrder PatchGeometry::mortonOrder(const std::vector<glm::vec
   // Ten bits per axis, interleaved x, y, z from the top bit down, on one
   // scale for all three axes: the longest side of the centroids' box
   // spans them. A patch is nearly flat, and a scale per axis would cut it
-  // across its thin side as often as along the others (its search visited
-  // 11 % more).
+  // across its thin side as often as along the others (its search took
+  // 11 % longer on the 3-inch Spikes).
   const auto n = static_cast<std::uint32_t>(centroids.size());
   glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
   for (const glm::vec3& c : centroids) lo = glm::min(lo, c), hi = glm::max(hi, c);
