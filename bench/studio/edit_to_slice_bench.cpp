@@ -105,6 +105,7 @@ int main(int argc, char** argv) {
                    outcome.diagnostics.empty() ? "?" : outcome.diagnostics.front().message.toStdString().c_str());
       return 1;
     }
+    runtime.compileAhead(*outcome.build);  // as the Studio does on a good build
     QEventLoop wait;
     std::shared_ptr<const ui::SliceResult> shown;
     auto connection = QObject::connect(&preview, &ui::SlicePreview::sliceReady, &wait, [&](const auto& slice) {

@@ -1,6 +1,7 @@
 #include "core/fablet/fablet_runtime.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,7 @@
 #include "core/common/error.h"
 #include "core/fablet/fablet_surface_phase.h"
 #include "core/fablet/fablet_volume_stage.h"
+#include "core/fablet/kernel.h"
 #include "core/fablet/texture_binding.h"
 #include "core/material/standard_stages.h"
 #include "core/openfl/distance_band.h"
@@ -51,6 +53,15 @@ void FabletRuntime::startAhead(const std::vector<std::filesystem::path>& fablets
     opening_ = std::async(std::launch::async, [selector = options_.device] { return std::make_shared<gpu::Device>(selector); });
   for (const std::filesystem::path& path : fablets)
     if (!ahead_.contains(path)) ahead_.emplace(path, std::async(std::launch::async, [this, path] { return compileFile(path); }));
+}
+
+void FabletRuntime::compileAhead(std::shared_ptr<const openfl::CompiledFablet> fablet) {
+  auto compile = [this, fablet = std::move(fablet)] { compileKernels(device(), *fablet); };
+  std::lock_guard lock(mutex_);
+  std::erase_if(kernelsAhead_, [](const std::future<void>& f) {
+    return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+  });
+  kernelsAhead_.push_back(std::async(std::launch::async, std::move(compile)));
 }
 
 std::shared_ptr<const openfl::CompiledFablet> FabletRuntime::compiled(const std::filesystem::path& path,

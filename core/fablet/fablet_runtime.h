@@ -57,6 +57,13 @@ class FabletRuntime : public std::enable_shared_from_this<FabletRuntime> {
   // wait for these and throw what they threw.
   void startAhead(const std::vector<std::filesystem::path>& fablets);
 
+  // Starts, on another thread, the driver's compile of a fablet's kernels
+  // (compileKernels), for the stages a render will make from it: the
+  // Studio's preview after an edit, whose first slice otherwise waited for
+  // the compile until the print was placed. A failure here is left to
+  // those stages, which meet it again and report it.
+  void compileAhead(std::shared_ptr<const openfl::CompiledFablet> fablet);
+
   std::unique_ptr<engine::VolumeStage> makeStage(const world::FabWorld& world, const world::Object& object,
                                                  const FabletOverrides& overrides);
 
@@ -74,6 +81,7 @@ class FabletRuntime : public std::enable_shared_from_this<FabletRuntime> {
   // startAhead's compiles by fablet file. Last, so that destroying the
   // runtime waits for them before the members they use go.
   std::map<std::filesystem::path, std::shared_future<std::shared_ptr<const openfl::CompiledFablet>>> ahead_;
+  std::vector<std::future<void>> kernelsAhead_;  // compileAhead's, guarded by mutex_
 };
 
 }  // namespace openfab::fablet

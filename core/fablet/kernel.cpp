@@ -45,8 +45,10 @@ Kernel::~Kernel() {
 }
 
 void Kernel::compileAhead() {
-  if (!compiled_.valid()) compiled_ = std::async(std::launch::async, [this] { device_->compile(*pipeline_, bindings_); });
+  if (!compiled_.valid()) compiled_ = std::async(std::launch::async, [this] { compile(); });
 }
+
+void Kernel::compile() { device_->compile(*pipeline_, bindings_); }
 
 int Kernel::index(const std::string& role) const {
   for (std::size_t i = 0; i < roles_.size(); ++i)
@@ -82,6 +84,17 @@ std::size_t Kernel::bytes() const {
   std::size_t total = 0;
   for (const auto& b : buffers_) total += b.memoryBytes();
   return total;
+}
+
+void compileKernels(const std::shared_ptr<gpu::Device>& device, const openfl::CompiledFablet& fablet) {
+  // In the order a render runs them. One element and empty uniforms and
+  // texels: the driver's code depends on the kinds of the bindings, not on
+  // their contents, and every texel view spans whole granules
+  // (gpu::texelViewBytes), as a real stage's do.
+  const std::pair<const std::optional<openfl::CompiledModule>*, const char*> phases[] = {
+      {&fablet.intervalSurface, "interval_surface"}, {&fablet.surface, "surface"}, {&fablet.volume, "volume"}};
+  for (const auto& [module, phase] : phases)
+    if (*module) Kernel(device, fablet, phase, 1, {}, {}).compile();
 }
 
 }  // namespace openfab::fablet

@@ -45,6 +45,8 @@ class Kernel {
   // Starts the driver's compile of the pipeline on another thread
   // (gpu::Device::compile); run() waits for it.
   void compileAhead();
+  // The same, on this thread.
+  void compile();
 
   // The device memory its buffers hold.
   std::size_t bytes() const;
@@ -63,5 +65,12 @@ class Kernel {
   std::vector<gpu::BufferBinding> bindings_;
   std::future<void> compiled_;
 };
+
+// Has the driver compile every kernel of `fablet` now, on this thread,
+// for bindings like those of any stage made from it later. The device
+// keeps pipelines by content, so such a stage's kernels find the compiled
+// code: the Studio starts this as soon as an edit compiles, and the driver's
+// compile (about 100 ms a kernel on lavapipe) runs while the print is placed.
+void compileKernels(const std::shared_ptr<gpu::Device>& device, const openfl::CompiledFablet& fablet);
 
 }  // namespace openfab::fablet

@@ -185,6 +185,11 @@ std::shared_ptr<const ComputePipeline> Device::pipeline(const PipelineDescriptio
   return built;
 }
 
+std::size_t Device::pipelineCount() {
+  std::lock_guard lock(pipelineMutex_);
+  return pipelines_.size();
+}
+
 void Device::checkBindings(const ComputePipeline& pipeline, std::span<const BufferBinding> bindings,
                            std::uint64_t elementCount) const {
   const auto& kinds = pipeline.bindings();

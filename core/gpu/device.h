@@ -51,6 +51,8 @@ class Device {
 
   // The pipeline for this exact description, built once and cached by content.
   std::shared_ptr<const ComputePipeline> pipeline(const PipelineDescription& description);
+  // Pipelines built so far (each kept for the device's life).
+  std::size_t pipelineCount();
 
   // Runs `elementCount` invocations of `pipeline` (in chunks under the
   // device limits, see dispatch_plan.h) and waits until their writes are

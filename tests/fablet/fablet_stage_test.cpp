@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 
 #include "core/common/error.h"
 #include "core/engine/render.h"
 #include "core/fablet/fablet_runtime.h"
+#include "core/fablet/kernel.h"
 #include "core/gpu/reference/noise.h"
 #include "tests/fablet/fablet_test_support.h"
 #include "tests/support/test_worlds.h"
@@ -161,6 +163,40 @@ TEST(FabletStage, WhatStartsAheadServesTheStagesOrSaysWhyNot) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.where(), "--device") << e.what();
   }
+}
+
+// The Studio has the driver compile an edit's kernels as soon as it
+// compiles (FabletRuntime::compileAhead). That only helps if the stages made
+// from the build later run those very pipelines: the device keeps them by
+// content, so a stage whose pipeline differed in any way (its bindings,
+// push constants or workgroup size) would make a pipeline of its own.
+TEST(FabletStage, KernelsCompiledAheadAreTheOnesItsStagesRun) {
+  const std::string path = std::string(OPENFAB_SAMPLES) + "/fablets/Spikes.ofl";
+  std::ifstream in(path);
+  const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto fablet = std::make_shared<const openfl::CompiledFablet>(openfl::compileFablet(source, path));
+  ASSERT_TRUE(fablet->intervalSurface && fablet->surface && fablet->volume);
+
+  world::FabWorld w = marbleWorld({});
+  w.objects[0].fablet->path = path;
+  w.objects[0].fablet->uniforms = {{"light", "a"}, {"dark", "b"},    {"core", "c"},  {"height", 0.3},
+                                   {"period", 2.0}, {"stripe", 1.0}, {"depth", 0.5}};
+  auto rt = runtime();
+  const std::shared_ptr<gpu::Device> device = rt->device();
+  const std::size_t before = device->pipelineCount();
+  compileKernels(device, *fablet);
+  EXPECT_EQ(device->pipelineCount(), before + 3);
+  ASSERT_NE(rt->makeStage(w, w.objects[0], {{path, fablet}}), nullptr);
+  EXPECT_EQ(device->pipelineCount(), before + 3);
+
+  // The same on the runtime's own thread, which the runtime waits for
+  // when it goes.
+  auto other = runtime();
+  const std::shared_ptr<gpu::Device> otherDevice = other->device();
+  const std::size_t otherBefore = otherDevice->pipelineCount();
+  other->compileAhead(fablet);
+  other.reset();
+  EXPECT_EQ(otherDevice->pipelineCount(), otherBefore + 3);
 }
 
 TEST(FabletStage, CompileErrorsNameTheFabletFileAndLine) {

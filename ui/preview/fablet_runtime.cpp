@@ -1,6 +1,5 @@
 #include "ui/preview/fablet_runtime.h"
 
-#include "core/fablet/fablet_runtime.h"
 #include "core/openfl/fablet_cache.h"
 
 namespace openfab::ui {
@@ -14,12 +13,15 @@ fablet::FabletOverrides fabletOverrides(const FabletBuilds& builds) {
 
 }  // namespace
 
+engine::StageFactory FabletRuntime::operator()(const FabletBuilds& builds) const {
+  return runtime_->stageFactory(fabletOverrides(builds));
+}
+
 FabletRuntime openflFabletRuntime(const std::string& deviceSelector) {
   fablet::RuntimeOptions options;
   options.device = deviceSelector;
   options.cacheRoot = openfl::defaultCacheRoot();
-  auto runtime = std::make_shared<fablet::FabletRuntime>(std::move(options));
-  return [runtime](const FabletBuilds& builds) { return runtime->stageFactory(fabletOverrides(builds)); };
+  return FabletRuntime(std::make_shared<fablet::FabletRuntime>(std::move(options)));
 }
 
 }  // namespace openfab::ui

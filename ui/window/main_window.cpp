@@ -63,6 +63,7 @@ MainWindow::MainWindow(const std::string& computeDevice, QWidget* parent)
 
   connect(fabletEditor_, &FabletEditor::buildSucceeded, this, [this](const auto& build) {
     builds_[std::filesystem::path(build->path)] = build;
+    runtime_.compileAhead(*build);
     worldPanel_->setFabletInterface(std::filesystem::path(build->path), build->compiled->reflection);
     refreshPreview();
   });
