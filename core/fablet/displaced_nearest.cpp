@@ -302,7 +302,7 @@ void DisplacedNearest::search(const glm::vec3& p, const glm::vec3& centre,
     // Sorted by their bound from the centre, which is 1-Lipschitz: no
     // later patch can come nearer.
     if (c.distance - shift > withSlack(best.distance) - tolerance_ || best.distance < enough) break;
-    resident_[c.triangle]->search(p, c.triangle, tolerance_, best);
+    resident_[c.triangle]->search(p, c.triangle, tolerance_, best, enough);
   }
 }
 

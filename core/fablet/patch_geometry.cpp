@@ -189,7 +189,8 @@ void PatchGeometry::test(const glm::vec3& p, std::uint32_t patch, std::uint32_t 
   testInline(p, patch, micro, best, limit);
 }
 
-void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolerance, MicroHit& best) const {
+void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolerance, MicroHit& best,
+                           float enough) const {
   if (triangles_.empty()) return;
   // Squared, as best.distance stands; it tightens as the search improves it.
   float limit = limitSquared(best.distance, tolerance);
@@ -218,6 +219,7 @@ void PatchGeometry::search(const glm::vec3& p, std::uint32_t patch, float tolera
         const float before = best.distance;
         testInline(p, patch, i, best, bound);
         if (best.distance != before) {
+          if (best.distance < enough) return;
           limit = limitSquared(best.distance, tolerance);
           bound = std::sqrt(limit);
         }

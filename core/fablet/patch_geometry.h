@@ -49,8 +49,10 @@ class PatchGeometry {
   // Improves `best` with this patch's (number `patch`) micro triangles
   // nearer to p than best.distance, skipping what cannot improve it by
   // more than `tolerance` (mm): afterwards best.distance is within the
-  // tolerance of the nearest of them (and of the best before).
-  void search(const glm::vec3& p, std::uint32_t patch, float tolerance, MicroHit& best) const;
+  // tolerance of the nearest of them (and of the best before). Or, once
+  // best.distance is below `enough`, stops there: a step result needs no
+  // nearer point (Exactness::enough).
+  void search(const glm::vec3& p, std::uint32_t patch, float tolerance, MicroHit& best, float enough = 0) const;
 
   // Tests one micro triangle, unless its plane is farther than `limit`.
   void test(const glm::vec3& p, std::uint32_t patch, std::uint32_t micro, MicroHit& best,

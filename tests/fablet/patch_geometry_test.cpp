@@ -1,7 +1,8 @@
 // One displaced patch's micro triangles in their BVH (Morton order, split
 // where the codes' highest bit differs): a search finds the nearest micro
 // triangle within its tolerance, checked against brute force, on a bumpy
-// patch and on triangles whose centroids coincide (equal codes).
+// patch and on triangles whose centroids coincide (equal codes); given a
+// first step, it stops at a point nearer than that.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -113,6 +114,40 @@ TEST(PatchGeometry, TrianglesWithOneCentroidSplitInTheMiddle) {
     m.triangles.push_back({base, base + 1, base + 2});
   }
   expectSearchesMatchBruteForce(m, 0.0f, 4);
+}
+
+TEST(PatchGeometry, ASearchGivenEnoughStopsAtAPointNearerThanIt) {
+  // A step result (Exactness::enough) needs only some point nearer than
+  // its first step: below it the search stops at the first it finds, a
+  // real point of the patch; above it the search is as exact as ever.
+  const Micro m = gridPatch({glm::vec3(0, 0, 0), glm::vec3(10, 0, 1), glm::vec3(0, 9, -2)}, 24, [](glm::vec3 p) {
+    return glm::vec3(0.0f, 0.0f, 0.6f * std::sin(1.7f * p.x) * std::cos(1.3f * p.y));
+  });
+  const PatchGeometry geometry(7, m.flat, m.base, m.positions, m.weights, m.triangles);
+  constexpr float kEnough = 1.5f;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  int below = 0, stoppedEarly = 0, above = 0;
+  for (int q = 0; q < 400; ++q) {
+    const glm::vec3 p(-2.0f + 14.0f * unit(random), -2.0f + 13.0f * unit(random), -4.0f + 8.0f * unit(random));
+    MicroHit best;
+    geometry.search(p, 3, 0.0f, best, kEnough);
+    const float truth = bruteForce(m, p);
+    ASSERT_EQ(best.patch, 3u);
+    EXPECT_NEAR(glm::length(best.point - p), best.distance, 1e-4f) << "query " << q;
+    EXPECT_GE(best.distance, truth * (1 - 1e-5f) - 1e-6f) << "query " << q;
+    if (truth < kEnough) {
+      ++below;
+      EXPECT_LT(best.distance, kEnough) << "query " << q;
+      stoppedEarly += best.distance > truth + 1e-3f;
+    } else {
+      ++above;
+      EXPECT_LE(best.distance, truth + 1e-5f) << "query " << q;
+    }
+  }
+  EXPECT_GT(below, 50);
+  EXPECT_GT(above, 50);
+  EXPECT_GT(stoppedEarly, 10);  // it did not search on for the nearest
 }
 
 }  // namespace
