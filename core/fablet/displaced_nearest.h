@@ -30,7 +30,9 @@
 // the patch's BVH skips the rest. Along a run of voxels the previous
 // voxel's nearest micro triangle starts the search with a tight bound;
 // the chain restarts at every cell boundary (x a multiple of 8), so what a
-// voxel gets does not depend on where its run began.
+// voxel gets does not depend on where its run began. For a step result
+// (below), the micro triangle nearest the octant's centre, found while
+// narrowing, is tested next.
 //
 // With a distance band B (distance_band.h) only voxels within B of the
 // surface need answers: their nearest displaced point is within B + R of
