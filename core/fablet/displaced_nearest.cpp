@@ -317,20 +317,22 @@ void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint>
   OctantGrid::RowWalk row(grid_, first.y, first.z);
   // Replays the chain from the cell boundary before the run's start.
   for (int x = first.x - (first.x & (kChain - 1)); x < first.x + int(out.size()); ++x) {
-    const glm::ivec3 v(x, first.y, first.z);
-    const glm::vec3 p = grid_.voxelCentre(v);
+    const glm::vec3 p = grid_.voxelCentre({x, first.y, first.z});
     const OctantGrid::Octant& o = row.at(x);
-    if (o.settled) {
+    const bool chained = (x & (kChain - 1)) != 0 && previous.patch != ~0u;
+    // Settled, or beyond the band with nothing to test: an octant without
+    // candidates has no patch within the band of its voxels (most of the
+    // 3-inch Spikes' 43 M queries lie deeper than its band).
+    if (o.settled || (o.candidates.empty() && !chained)) {
       previous = {};
-      if (x >= first.x) out[x - first.x] = o.settledAt(p);
+      if (x >= first.x) out[x - first.x] = o.settled ? o.settledAt(p) : NearestPoint{};
       continue;
     }
     MicroHit best;
     // Farther voxels need no point; the tolerance keeps the answers of
     // voxels just inside the band what they would be without it.
     best.distance = withSlack(exactness_.band) + tolerance_;
-    if ((x & (kChain - 1)) != 0 && previous.patch != ~0u)
-      resident_[previous.patch]->test(p, previous.patch, previous.micro, best);
+    if (chained) resident_[previous.patch]->test(p, previous.patch, previous.micro, best);
     // For a step result, where the chain gives no point within the step
     // (its first voxel, or one whose neighbour found nothing), the octant's
     // seed often does: on the 3-inch Spikes such voxels took 3,000 cycles
