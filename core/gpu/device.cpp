@@ -178,10 +178,22 @@ std::shared_ptr<const ComputePipeline> Device::pipeline(const PipelineDescriptio
   }
   std::string key = description.cacheKey();
   std::lock_guard lock(pipelineMutex_);
+  const std::uint64_t ask = ++pipelineAsks_;
   auto found = pipelines_.find(key);
-  if (found != pipelines_.end()) return found->second;
+  if (found != pipelines_.end()) {
+    found->second.lastAsked = ask;
+    return found->second.pipeline;
+  }
+  if (pipelines_.size() >= kCachedPipelines) {
+    // A scan of a few dozen entries, once per new pipeline (whose build
+    // costs far more).
+    auto oldest = std::min_element(pipelines_.begin(), pipelines_.end(), [](const auto& a, const auto& b) {
+      return a.second.lastAsked < b.second.lastAsked;
+    });
+    pipelines_.erase(oldest);
+  }
   auto built = std::make_shared<const ComputePipeline>(device_, description);
-  pipelines_.emplace(std::move(key), built);
+  pipelines_.emplace(std::move(key), CachedPipeline{built, ask});
   return built;
 }
 

@@ -49,9 +49,13 @@ class Device {
   // Host-visible, coherent, persistently mapped; zero-filled.
   Buffer createBuffer(std::size_t bytes);
 
-  // The pipeline for this exact description, built once and cached by content.
+  // The pipeline for this exact description, built once and cached by
+  // content: the kCachedPipelines asked for last stay, so a Studio session,
+  // which makes new kernels at every edit, does not grow without end (a
+  // compiled pipeline held about 1 MB on lavapipe). Holders keep theirs.
+  static constexpr std::size_t kCachedPipelines = 64;
   std::shared_ptr<const ComputePipeline> pipeline(const PipelineDescription& description);
-  // Pipelines built so far (each kept for the device's life).
+  // Pipelines the cache holds.
   std::size_t pipelineCount();
 
   // Runs `elementCount` invocations of `pipeline` (in chunks under the
@@ -101,7 +105,12 @@ class Device {
   std::shared_ptr<std::atomic<bool>> lost_ = std::make_shared<std::atomic<bool>>(false);
 
   std::mutex pipelineMutex_;
-  std::unordered_map<std::string, std::shared_ptr<const ComputePipeline>> pipelines_;
+  struct CachedPipeline {
+    std::shared_ptr<const ComputePipeline> pipeline;
+    std::uint64_t lastAsked = 0;  // of pipelineAsks_
+  };
+  std::unordered_map<std::string, CachedPipeline> pipelines_;
+  std::uint64_t pipelineAsks_ = 0;
   std::mutex dispatchMutex_;  // guards the queue, command buffer, fence and descriptor pool
 };
 

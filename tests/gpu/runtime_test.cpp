@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -177,6 +178,34 @@ TEST(Runtime, PipelinesAreCachedByContent) {
       std::min({256u, info.maxComputeWorkGroupInvocations, info.maxComputeWorkGroupSize[0]}) / 4 * 4;
   EXPECT_EQ(chosen->localSize(), expected);
   EXPECT_EQ(chosen.get(), device.pipeline(indexPipeline(expected)).get());
+}
+
+TEST(Runtime, ThePipelineCacheKeepsThoseAskedForLast) {
+  // A Studio session makes new kernels at every edit: the cache keeps a
+  // fixed number, dropping the one asked for longest ago, and what a
+  // holder keeps stays usable.
+  Device& device = testDevice();
+  PipelineDescription description = indexPipeline(4);
+  auto sized = [&](std::uint32_t localSize) {
+    description.localSize = localSize;
+    return device.pipeline(description);
+  };
+  const auto first = sized(4);
+  std::vector<std::shared_ptr<const ComputePipeline>> later;
+  for (std::uint32_t k = 2; k <= Device::kCachedPipelines + 1; ++k) later.push_back(sized(4 * k));
+  EXPECT_EQ(device.pipelineCount(), Device::kCachedPipelines);
+  EXPECT_EQ(sized(4 * (Device::kCachedPipelines + 1)).get(), later.back().get());  // kept
+  const auto again = sized(4);
+  EXPECT_NE(again.get(), first.get());  // dropped, so built anew
+  EXPECT_EQ(again->localSize(), 4u);
+  // The dropped pipeline still runs for whoever holds it.
+  Buffer params = device.createBuffer(16);
+  Buffer out = device.createBuffer(8 * sizeof(glm::uvec4));
+  const BufferBinding bindings[] = {{0, &params, 0}, {1, &out, sizeof(glm::uvec4)}};
+  const std::uint32_t salt = 7;
+  device.dispatch(*first, bindings, 8, std::as_bytes(std::span(&salt, 1)));
+  EXPECT_EQ(out.as<const glm::uvec4>()[5], glm::uvec4(5, 0, 7, 8));
+  EXPECT_EQ(device.pipelineCount(), Device::kCachedPipelines);
 }
 
 TEST(Runtime, MismatchedBindingsAreRejected) {
