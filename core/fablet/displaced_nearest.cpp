@@ -217,8 +217,11 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
 
 MicroHit DisplacedNearest::narrow(const glm::vec3& centre, float radius,
                                   std::vector<NearestSurface::Candidate>& list) const {
-  // The displaced patches' own bounds from the centre, nearest first.
-  for (NearestSurface::Candidate& c : list) c = {resident_[c.triangle]->lowerBound(centre), c.triangle, {}};
+  // The displaced patches' own bounds from the centre, nearest first. A
+  // patch whose box lies beyond the band (and the radius) is dropped
+  // below whatever its bound, and is never searched: its box will do.
+  const float beyond = withSlack(exactness_.band + radius);
+  for (NearestSurface::Candidate& c : list) c = {resident_[c.triangle]->lowerBound(centre, beyond), c.triangle, {}};
   std::sort(list.begin(), list.end());
   // The centre's distance d, then every patch that can be nearest to a
   // point within r of the centre: its bound from the centre is at most

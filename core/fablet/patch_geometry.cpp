@@ -170,8 +170,9 @@ float PatchGeometry::prismDistance(const glm::vec3& p) const {
   return std::max(std::sqrt(gap * gap + lateral * lateral) * (1.0f - 1e-5f) - 1e-4f, 0.0f);
 }
 
-float PatchGeometry::lowerBound(const glm::vec3& p) const {
-  return std::max(std::sqrt(boxDistanceSquared(p, nodes_[0].lo, nodes_[0].hi)), prismDistance(p));
+float PatchGeometry::lowerBound(const glm::vec3& p, float beyond) const {
+  const float box = std::sqrt(boxDistanceSquared(p, nodes_[0].lo, nodes_[0].hi));
+  return box > beyond ? box : std::max(box, prismDistance(p));
 }
 
 void PatchGeometry::testInline(const glm::vec3& p, std::uint32_t patch, std::uint32_t micro, MicroHit& best,

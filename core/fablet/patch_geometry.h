@@ -43,8 +43,10 @@ class PatchGeometry {
 
   // A lower bound of the distance from p to the patch's micro triangles,
   // 1-Lipschitz in p: the distance to its box or, where larger, to its
-  // prism (see Prism).
-  float lowerBound(const glm::vec3& p) const;
+  // prism (see Prism). Where the box alone is farther than `beyond`, the
+  // box's distance: a caller that drops what lies beyond needs no more,
+  // and the prism costs a closest point on a triangle.
+  float lowerBound(const glm::vec3& p, float beyond = std::numeric_limits<float>::infinity()) const;
 
   // Improves `best` with this patch's (number `patch`) micro triangles
   // nearer to p than best.distance, skipping what cannot improve it by

@@ -74,8 +74,11 @@ void expectSearchesMatchBruteForce(const Micro& m, float tolerance, std::uint32_
     EXPECT_GE(best.distance, truth * (1 - 1e-5f) - 1e-6f) << "query " << q;
     EXPECT_LE(best.distance, truth + tolerance + 1e-5f) << "query " << q;
     EXPECT_NEAR(glm::length(best.point - p), best.distance, 1e-4f) << "query " << q;
-    // The lower bound never exceeds the distance found.
+    // The lower bound never exceeds the distance found; beyond a distance
+    // the caller names, it may be the box's alone, which is no larger.
     EXPECT_LE(geometry.lowerBound(p), best.distance + 1e-5f) << "query " << q;
+    EXPECT_LE(geometry.lowerBound(p, 0.0f), geometry.lowerBound(p)) << "query " << q;
+    EXPECT_EQ(geometry.lowerBound(p, 1e9f), geometry.lowerBound(p)) << "query " << q;
   }
 }
 
