@@ -193,8 +193,12 @@ void DisplacedNearest::prepare(std::span<const glm::ivec3> voxels) {
         o.settled = near.point;
         o.candidates = {};
       } else if (near.patch != ~0u && exactness_.enough > 0) {
-        // Narrowing keeps the patch (its bound is at most the distance
-        // found), so the cell's reach holds it while its voxels search.
+        // A seed for a step result only: on exact queries its tighter start
+        // let the tolerance settle on another point than the nearest, which
+        // moved the MagicPostcard's image under its face in 3 % of its top
+        // slices' voxels. Narrowing keeps the patch (its bound is at most
+        // the distance found), so the cell's reach holds it while its
+        // voxels search.
         o.seedPatch = near.patch;
         o.seedMicro = near.micro;
       }
@@ -336,14 +340,11 @@ void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint>
     // voxels just inside the band what they would be without it.
     best.distance = withSlack(exactness_.band) + tolerance_;
     if (chained) resident_[previous.patch]->test(p, previous.patch, previous.micro, best);
-    // For a step result, where the chain gives no point within the step
-    // (its first voxel, or one whose neighbour found nothing), the octant's
-    // seed often does: on the 3-inch Spikes such voxels took 3,000 cycles
-    // each to find one, and the run 7 % less time with the seed. (Exact
-    // queries keep their own starts: a seed's tighter bound lets the
-    // tolerance settle on another point than the nearest, which moves the
-    // MagicPostcard's image under its face in 3 % of its top slices' voxels.)
-    if (exactness_.enough > 0 && o.seedPatch != ~0u && !(best.distance < exactness_.enough))
+    // Where the chain gives no point within the step (its first voxel, or
+    // one whose neighbour found nothing), the octant's seed often does: on
+    // the 3-inch Spikes such voxels took 3,000 cycles each to find one, and
+    // the run 7 % less time with the seed.
+    if (o.seedPatch != ~0u && !(best.distance < exactness_.enough))
       resident_[o.seedPatch]->test(p, o.seedPatch, o.seedMicro, best);
     search(p, o.centre, o.candidates, best, exactness_.enough);
     previous = best;

@@ -36,9 +36,9 @@ class OctantGrid {
     // A surface point nearer than Exactness::enough to every voxel of the
     // octant, which is then each one's answer (no candidates needed).
     std::optional<glm::vec3> settled;
-    // For displaced_nearest.h, where each voxel's search starts: the micro
-    // triangle found nearest the centre (patch, micro), one of the
-    // candidates' own; no patch otherwise.
+    // For displaced_nearest.h's step results, where each voxel's search
+    // starts: the micro triangle found nearest the centre (patch, micro),
+    // one of the candidates' own; no patch otherwise.
     std::uint32_t seedPatch = ~0u, seedMicro = 0;
     // The answer for voxel centre p when the octant is settled.
     NearestPoint settledAt(const glm::vec3& p) const {
