@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "core/common/error.h"
@@ -120,19 +121,26 @@ void FabletSurfacePhase::run(std::span<const tessellate::SurfacePoint> points, V
   for (std::size_t first = 0; first < points.size(); first += perChunk) {
     const std::size_t count = std::min(perChunk, points.size() - first);
     auto items = surface_->words("items");
-    tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
-      const tessellate::SurfacePoint& p = points[first + k];
-      const int integerCorner = int(std::max_element(&p.weights[0], &p.weights[0] + 3) - &p.weights[0]);
-      std::uint32_t* record = items.data() + k * lanes * stride;
-      if (!quads_) {
-        records_.write(p.triangle, std::span(&p.weights, 1), integerCorner, record);
-        return;
+    // Points come a patch at a time, so a range of them mostly shares one
+    // triangle, whose fields are looked up once.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const tbb::blocked_range<std::size_t>& range) {
+      SurfaceRecords::Triangle tri;
+      for (std::size_t k = range.begin(); k < range.end(); ++k) {
+        const tessellate::SurfacePoint& p = points[first + k];
+        if (p.triangle != tri.t) tri = records_.triangle(p.triangle);
+        const int integerCorner = int(std::max_element(&p.weights[0], &p.weights[0] + 3) - &p.weights[0]);
+        std::uint32_t* record = items.data() + k * lanes * stride;
+        if (!quads_) {
+          records_.write(tri, p.weights, integerCorner, record);
+          continue;
+        }
+        const double s1 = microEdge_ / std::max(glm::length(tri.corner[1] - tri.corner[0]), 1e-12);
+        const double s2 = microEdge_ / std::max(glm::length(tri.corner[2] - tri.corner[0]), 1e-12);
+        const glm::dvec3 d1(-s1, s1, 0.0), d2(-s2, 0.0, s2);
+        const glm::dvec3 quad[4] = {p.weights, p.weights + d1, p.weights + d2, p.weights + d1 + d2};
+        for (std::size_t lane = 0; lane < lanes; ++lane)
+          records_.write(tri, quad[lane], integerCorner, record + lane * stride);
       }
-      const double s1 = microEdge_ / std::max(glm::length(frames_->corner(p.triangle, 1) - frames_->corner(p.triangle, 0)), 1e-12);
-      const double s2 = microEdge_ / std::max(glm::length(frames_->corner(p.triangle, 2) - frames_->corner(p.triangle, 0)), 1e-12);
-      const glm::dvec3 d1(-s1, s1, 0.0), d2(-s2, 0.0, s2);
-      const glm::dvec3 quad[4] = {p.weights, p.weights + d1, p.weights + d2, p.weights + d1 + d2};
-      records_.write(p.triangle, quad, integerCorner, record);
     });
     surface_->run(static_cast<std::uint32_t>(count * lanes));
     const auto result = surface_->words("output");

@@ -52,45 +52,46 @@ SurfaceRecords::SurfaceRecords(const openfl::CompiledFablet& fablet, const tesse
       attributes_.push_back({&meshAttribute(mesh, in.at("name"), in.at("type"), where), in.at("offset_words")});
 }
 
-void SurfaceRecords::write(std::uint32_t t, std::span<const glm::dvec3> weights, int integerCorner,
-                           std::uint32_t* records) const {
-  const glm::dvec3 corner[3] = {frames_.corner(t, 0), frames_.corner(t, 1), frames_.corner(t, 2)};
-  const glm::vec3 normal[3] = {frames_.cornerNormal(t, 0), frames_.cornerNormal(t, 1), frames_.cornerNormal(t, 2)};
-  glm::vec2 uv[3] = {};
-  if (uv_)
-    for (int c = 0; c < 3; ++c) uv[c] = {value(uv_->corner(t, c)[0]), value(uv_->corner(t, c)[1])};
-  // dP/du and dP/dv from the triangle's texture parametrisation.
-  const glm::vec3 e1 = glm::vec3(corner[1] - corner[0]);
-  const glm::vec3 e2 = glm::vec3(corner[2] - corner[0]);
-  const glm::vec2 d1 = uv[1] - uv[0], d2 = uv[2] - uv[0];
-  const float det = d1.x * d2.y - d2.x * d1.y;
-  glm::vec3 dPdu(0.0f), dPdv(0.0f);
-  if (std::abs(det) > 1e-12f) {
-    dPdu = (e1 * d2.y - e2 * d1.y) / det;
-    dPdv = (e2 * d1.x - e1 * d2.x) / det;
+SurfaceRecords::Triangle SurfaceRecords::triangle(std::uint32_t t) const {
+  Triangle tri;
+  tri.t = t;
+  for (int c = 0; c < 3; ++c) {
+    tri.corner[c] = frames_.corner(t, c);
+    tri.normal[c] = frames_.cornerNormal(t, c);
+    if (uv_) tri.uv[c] = {value(uv_->corner(t, c)[0]), value(uv_->corner(t, c)[1])};
   }
-  for (std::size_t i = 0; i < weights.size(); ++i) {
-    const glm::dvec3& w = weights[i];
-    std::uint32_t* r = records + i * stride_;
-    // As SurfaceFrames::position and ::normal compute them, term by term.
-    const glm::dvec3 pos = corner[0] * w[0] + corner[1] * w[1] + corner[2] * w[2];
-    glm::vec3 n = normal[0] * float(w[0]) + normal[1] * float(w[1]) + normal[2] * float(w[2]);
-    const float length = glm::length(n);
-    n = length > 0 ? n / length : normal[0];
-    const glm::vec2 tex = uv[0] * float(w[0]) + uv[1] * float(w[1]) + uv[2] * float(w[2]);
-    const float builtin[kBuiltinWords] = {float(pos.x), float(pos.y), float(pos.z), n.x,     n.y,     n.z,     tex.x,
-                                          tex.y,        dPdu.x,       dPdu.y,       dPdu.z, dPdv.x, dPdv.y, dPdv.z};
-    for (std::uint32_t k = 0; k < kBuiltinWords; ++k) r[k] = bits(builtin[k]);
-    for (const Attribute& a : attributes_) {
-      std::uint32_t* out = r + a.offsetWords;
-      for (int k = 0; k < a.values->components; ++k) {
-        if (a.values->integer) {
-          out[k] = a.values->corner(t, integerCorner)[k];
-        } else {
-          float sum = 0;
-          for (int c = 0; c < 3; ++c) sum += float(w[c]) * value(a.values->corner(t, c)[k]);
-          out[k] = bits(sum);
-        }
+  // dP/du and dP/dv from the triangle's texture parametrisation.
+  const glm::vec3 e1 = glm::vec3(tri.corner[1] - tri.corner[0]);
+  const glm::vec3 e2 = glm::vec3(tri.corner[2] - tri.corner[0]);
+  const glm::vec2 d1 = tri.uv[1] - tri.uv[0], d2 = tri.uv[2] - tri.uv[0];
+  const float det = d1.x * d2.y - d2.x * d1.y;
+  if (std::abs(det) > 1e-12f) {
+    tri.dPdu = (e1 * d2.y - e2 * d1.y) / det;
+    tri.dPdv = (e2 * d1.x - e1 * d2.x) / det;
+  }
+  return tri;
+}
+
+void SurfaceRecords::write(const Triangle& tri, const glm::dvec3& w, int integerCorner, std::uint32_t* r) const {
+  // As SurfaceFrames::position and ::normal compute them, term by term.
+  const glm::dvec3 pos = tri.corner[0] * w[0] + tri.corner[1] * w[1] + tri.corner[2] * w[2];
+  glm::vec3 n = tri.normal[0] * float(w[0]) + tri.normal[1] * float(w[1]) + tri.normal[2] * float(w[2]);
+  const float length = glm::length(n);
+  n = length > 0 ? n / length : tri.normal[0];
+  const glm::vec2 tex = tri.uv[0] * float(w[0]) + tri.uv[1] * float(w[1]) + tri.uv[2] * float(w[2]);
+  const float builtin[kBuiltinWords] = {float(pos.x),  float(pos.y),  float(pos.z),  n.x,          n.y,
+                                        n.z,           tex.x,         tex.y,         tri.dPdu.x,   tri.dPdu.y,
+                                        tri.dPdu.z,    tri.dPdv.x,    tri.dPdv.y,    tri.dPdv.z};
+  for (std::uint32_t k = 0; k < kBuiltinWords; ++k) r[k] = bits(builtin[k]);
+  for (const Attribute& a : attributes_) {
+    std::uint32_t* out = r + a.offsetWords;
+    for (int k = 0; k < a.values->components; ++k) {
+      if (a.values->integer) {
+        out[k] = a.values->corner(tri.t, integerCorner)[k];
+      } else {
+        float sum = 0;
+        for (int c = 0; c < 3; ++c) sum += float(w[c]) * value(a.values->corner(tri.t, c)[k]);
+        out[k] = bits(sum);
       }
     }
   }
@@ -100,10 +101,11 @@ void SurfaceRecords::writeBounds(std::uint32_t t, std::uint32_t* lo, std::uint32
   // Corner records bound every float field that interpolates linearly; the
   // per-triangle fields (dP/du, dP/dv) are the same in all three.
   std::vector<std::uint32_t> corner(std::size_t(3) * stride_);
+  const Triangle tri = triangle(t);
   for (int c = 0; c < 3; ++c) {
     glm::dvec3 w(0.0);
     w[c] = 1.0;
-    write(t, std::span(&w, 1), c, corner.data() + std::size_t(c) * stride_);
+    write(tri, w, c, corner.data() + std::size_t(c) * stride_);
   }
   std::vector<bool> integer(stride_, false);
   for (const Attribute& a : attributes_)

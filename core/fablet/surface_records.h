@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
@@ -27,15 +28,25 @@ class SurfaceRecords {
 
   std::uint32_t stride() const { return stride_; }
 
-  // The records of the points at `weights` of triangle t's corners, one
-  // after another from `records` (weights outside [0, 1] extrapolate, for
-  // the helper lanes of a derivative quad). Floats interpolate; integers,
-  // which cannot, take the corner `integerCorner`. The points of one
-  // triangle go together because what the triangle gives all of them (its
-  // corners, normals and uvs, dP/du and dP/dv) is then looked up once: as
-  // quads, the surface phase writes four records a point (the records
-  // were 18 % of the MagicPostcard's time, then 13 %).
-  void write(std::uint32_t t, std::span<const glm::dvec3> weights, int integerCorner, std::uint32_t* records) const;
+  // What base triangle t gives every point of it: its corners, their
+  // normals and uvs, dP/du and dP/dv. Looked up once for the points of one
+  // triangle: the surface phase's points come a patch at a time, nearly all
+  // of one triangle, and looked up per point it was most of the records'
+  // time (5 % of the 3-inch Spikes' instructions).
+  struct Triangle {
+    std::uint32_t t = ~0u;
+    glm::dvec3 corner[3];
+    glm::vec3 normal[3];
+    glm::vec2 uv[3] = {};
+    glm::vec3 dPdu{0.0f}, dPdv{0.0f};
+  };
+  Triangle triangle(std::uint32_t t) const;
+
+  // The record of the point at `weights` of the triangle's corners (weights
+  // outside [0, 1] extrapolate, for the helper lanes of a derivative quad).
+  // Floats interpolate; integers, which cannot, take the corner
+  // `integerCorner`.
+  void write(const Triangle& triangle, const glm::dvec3& weights, int integerCorner, std::uint32_t* record) const;
 
   // The interval kernel's input for the whole of triangle t: the lowest and
   // the highest value each field takes over it.
