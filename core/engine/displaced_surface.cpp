@@ -72,7 +72,7 @@ void DisplacedSurface::displacePatches(std::span<const tessellate::Patch> patche
   }
   if (work.empty()) return;
   tessellate::DisplacedPatches displaced;
-  tessellate::displacePatches(phase_, work, displaced);
+  tessellate::displacePatches(phase_, work, patterns_, displaced);
   clamped_ += std::accumulate(displaced.clamped.begin(), displaced.clamped.end(), std::int64_t(0));
   tbb::parallel_for(std::size_t(0), work.size(), [&](std::size_t j) {
     std::vector<std::array<glm::dvec3, 3>>& o = out[worked[j]];
@@ -129,7 +129,7 @@ const std::vector<const voxel::FixedMesh*>& DisplacedSurface::trianglesFor(int f
   tessellate::DisplacedPatches displaced;
   while (takePending(first, last, kPatchesPerBatch, reached, work)) {
     const std::size_t count = reached.size();
-    tessellate::displacePatches(phase_, work, displaced);
+    tessellate::displacePatches(phase_, work, patterns_, displaced);
     meshes.assign(count, {});
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
       meshes[k] = voxel::FixedMesh(displaced.positions, displaced.firstPoint[k],

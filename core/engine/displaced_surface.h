@@ -25,6 +25,7 @@
 
 #include "core/common/cancel.h"
 #include "core/geometry/triangle_mesh.h"
+#include "core/tessellate/displaced_patches.h"
 #include "core/tessellate/micro_patch.h"
 #include "core/tessellate/patch_path.h"
 #include "core/tessellate/surface_phase.h"
@@ -79,9 +80,9 @@ class DisplacedSurface {
 
   // Points whose displacement was longer than the bound and was clamped.
   std::int64_t clampedPoints() const { return clamped_; }
-  // Memory held: the micro geometry of the patches in use, and the queue
-  // of pieces waiting.
-  std::size_t bytes() const { return microBytes() + pending_.size() * sizeof(PendingPatch); }
+  // Memory held: the micro geometry of the patches in use, the queue of
+  // pieces waiting, and the tessellation patterns kept.
+  std::size_t bytes() const { return microBytes() + pending_.size() * sizeof(PendingPatch) + patterns_.bytes(); }
   // The micro geometry alone.
   std::size_t microBytes() const { return cachedBytes_ + pieces_.capacity() * sizeof(pieces_[0]); }
 
@@ -153,6 +154,7 @@ class DisplacedSurface {
   std::deque<ActivePatch> active_;
   std::size_t cachedBytes_ = 0;
   mutable std::int64_t clamped_ = 0;
+  mutable tessellate::PatternsPerThread patterns_;  // the passes over the whole surface use them too
   std::vector<const voxel::FixedMesh*> pieces_;
 };
 

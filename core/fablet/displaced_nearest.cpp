@@ -261,7 +261,7 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
   std::vector<tessellate::Patch> batch;
   for (std::uint32_t id : displacedIds) batch.push_back(patch(id));
   tessellate::DisplacedPatches displaced;
-  if (!batch.empty()) tessellate::displacePatches(phase_, batch, displaced);
+  if (!batch.empty()) tessellate::displacePatches(phase_, batch, patterns_, displaced);
   tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t k) {
     const tessellate::MicroPatch& micro = displaced.micro[k];
     const tessellate::Patch& patch = batch[k];
@@ -353,7 +353,7 @@ void DisplacedNearest::queryRun(const glm::ivec3& first, std::span<NearestPoint>
 }
 
 std::size_t DisplacedNearest::bytes() const {
-  return residentBytes_ + grid_.bytes() + (flat_ ? flat_->bytes() : 0) +
+  return residentBytes_ + grid_.bytes() + (flat_ ? flat_->bytes() : 0) + patterns_.bytes() +
          windowPatches_.capacity() * (sizeof(tessellate::Patch) + sizeof(std::uint32_t)) +
          firstPatch_.capacity() * sizeof(std::uint32_t) + baseHeights_.capacity() * sizeof(baseHeights_[0]) +
          resident_.capacity() * sizeof(resident_[0]) + lastUsed_.capacity() * sizeof(lastUsed_[0]);

@@ -61,6 +61,7 @@
 #include "core/fablet/nearest_surface.h"
 #include "core/fablet/octant_grid.h"
 #include "core/fablet/patch_geometry.h"
+#include "core/tessellate/displaced_patches.h"
 #include "core/tessellate/patches.h"
 #include "core/tessellate/surface_phase.h"
 #include "core/voxel/voxel_frame.h"
@@ -133,6 +134,7 @@ class DisplacedNearest final : public NearestIndex {
   std::size_t residentBytes_ = 0;
   std::size_t freedSinceTrim_ = 0;  // by evict since it last gave pages back
   std::uint64_t displaced_ = 0;
+  tessellate::PatternsPerThread patterns_;
 };
 
 }  // namespace openfab::fablet

@@ -1,17 +1,22 @@
 #include "core/tessellate/displaced_patches.h"
 
 #include <glm/geometric.hpp>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 namespace openfab::tessellate {
 
-void displacePatches(SurfacePhase& phase, std::span<const Patch> patches, DisplacedPatches& out) {
+std::size_t PatternsPerThread::bytes() const {
+  std::size_t total = 0;
+  for (const MicroPatterns& p : patterns_) total += p.bytes();
+  return total;
+}
+
+void displacePatches(SurfacePhase& phase, std::span<const Patch> patches, PatternsPerThread& patterns,
+                     DisplacedPatches& out) {
   const SurfaceFrames& frames = phase.frames();
   out.micro.resize(patches.size());
-  tbb::enumerable_thread_specific<MicroTriangulation> scratch;
   tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
-    tessellatePatch(frames, patches[k], phase.microEdge(), scratch.local(), out.micro[k]);
+    tessellatePatch(frames, patches[k], phase.microEdge(), patterns.local(), out.micro[k]);
   });
   out.firstPoint.assign(patches.size() + 1, 0);
   for (std::size_t k = 0; k < patches.size(); ++k)

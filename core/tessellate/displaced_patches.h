@@ -9,8 +9,10 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <tbb/enumerable_thread_specific.h>
 
 #include "core/tessellate/micro_patch.h"
+#include "core/tessellate/micro_triangulation.h"
 #include "core/tessellate/patches.h"
 #include "core/tessellate/surface_phase.h"
 
@@ -37,11 +39,24 @@ struct DisplacedPatches {
   }
 };
 
+// Each thread's micro patterns, kept by whoever displaces batch after batch
+// of patches (a stream, a cache), so they outlive a batch.
+class PatternsPerThread {
+ public:
+  MicroPatterns& local() { return patterns_.local(); }
+  // Read between batches: not while a thread tessellates.
+  std::size_t bytes() const;
+
+ private:
+  tbb::enumerable_thread_specific<MicroPatterns> patterns_;
+};
+
 // Tessellates `patches` (in parallel) and displaces every micro vertex with
 // `phase` in one call. A displacement longer than the phase's bound is
 // shortened to it: the streaming (object bounds, working sets, the support
 // map, nearest-query candidates) assumed the bound, so the surface is held
 // to it.
-void displacePatches(SurfacePhase& phase, std::span<const Patch> patches, DisplacedPatches& out);
+void displacePatches(SurfacePhase& phase, std::span<const Patch> patches, PatternsPerThread& patterns,
+                     DisplacedPatches& out);
 
 }  // namespace openfab::tessellate

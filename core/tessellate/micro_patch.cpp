@@ -30,17 +30,17 @@ SurfacePoint cornerPoint(const SurfaceFrames& frames, std::uint32_t t, const Pat
 
 }  // namespace
 
-void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double microEdge, MicroTriangulation& scratch,
+void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double microEdge, MicroPatterns& patterns,
                      MicroPatch& out) {
   const std::uint32_t t = patch.triangle;
   const auto& c = patch.corners;
   std::array<std::uint32_t, 3> segments;
   for (int e = 0; e < 3; ++e) segments[e] = segmentsFor(patchEdgeLength(frames, t, c[e], c[(e + 1) % 3]), microEdge);
-  triangulate(segments, scratch);
+  const MicroTriangulation& pattern = patterns.pattern(segments);
 
   out.points.clear();
-  out.points.reserve(scratch.vertices.size());
-  for (const MicroVertex& v : scratch.vertices) {
+  out.points.reserve(pattern.vertices.size());
+  for (const MicroVertex& v : pattern.vertices) {
     switch (v.kind) {
       case MicroVertex::Kind::Corner:
         out.points.push_back(cornerPoint(frames, t, c[v.index]));
@@ -71,7 +71,7 @@ void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double mic
         break;
     }
   }
-  out.triangles = scratch.triangles;
+  out.triangles = pattern.triangles;
 }
 
 }  // namespace openfab::tessellate

@@ -18,9 +18,9 @@ struct MicroPatch {
   std::vector<std::array<std::uint32_t, 3>> triangles;  // into points
 };
 
-// `microEdge`: the longest micro edge wanted (mm). `scratch` is reused
-// between calls.
-void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double microEdge, MicroTriangulation& scratch,
+// `microEdge`: the longest micro edge wanted (mm). `patterns` keeps the
+// triangulations between calls.
+void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double microEdge, MicroPatterns& patterns,
                      MicroPatch& out);
 
 }  // namespace openfab::tessellate

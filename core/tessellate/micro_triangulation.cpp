@@ -42,7 +42,6 @@ std::uint32_t segmentsFor(double length, double target) {
 }
 
 void triangulate(const std::array<std::uint32_t, 3>& segments, MicroTriangulation& out) {
-  if (out.segments == segments) return;
   out.segments = {};  // until it is whole
   out.vertices.clear();
   out.triangles.clear();
@@ -124,6 +123,35 @@ void triangulate(const std::array<std::uint32_t, 3>& segments, MicroTriangulatio
   }
   for (int e = 0; e < 3; ++e) zip(edges[e], inner[e], out.triangles);
   out.segments = segments;
+}
+
+const MicroTriangulation& MicroPatterns::pattern(const std::array<std::uint32_t, 3>& segments) {
+  ++clock_;
+  for (std::size_t i = 0; i < patterns_.size(); ++i)
+    if (patterns_[i].segments == segments) {
+      lastUsed_[i] = clock_;
+      return patterns_[i];
+    }
+  std::size_t slot = patterns_.size();
+  if (slot < kPatterns) {
+    patterns_.reserve(kPatterns);  // a pattern handed out stays where it is
+    patterns_.emplace_back();
+    lastUsed_.push_back(0);
+  } else {
+    slot = std::size_t(std::min_element(lastUsed_.begin(), lastUsed_.end()) - lastUsed_.begin());
+  }
+  // Rebuilt in place: the slot's buffers keep their room.
+  triangulate(segments, patterns_[slot]);
+  ++built_;
+  lastUsed_[slot] = clock_;
+  return patterns_[slot];
+}
+
+std::size_t MicroPatterns::bytes() const {
+  std::size_t total = patterns_.capacity() * sizeof(MicroTriangulation) + lastUsed_.capacity() * sizeof(std::uint64_t);
+  for (const MicroTriangulation& m : patterns_)
+    total += m.vertices.capacity() * sizeof(MicroVertex) + m.triangles.capacity() * sizeof(m.triangles[0]);
+  return total;
 }
 
 }  // namespace openfab::tessellate

@@ -36,9 +36,31 @@ struct MicroTriangulation {
 // than `target` (at least one).
 std::uint32_t segmentsFor(double length, double target);
 
-// Fills `out` (cleared first), unless it already holds the pattern of
-// these segment counts: neighbouring patches of a base triangle mostly
-// share them. Every segment count must be >= 1.
+// Fills `out` (cleared first) with the pattern of these segment counts.
+// Every segment count must be >= 1.
 void triangulate(const std::array<std::uint32_t, 3>& segments, MicroTriangulation& out);
+
+// The patterns of the segment counts asked for last, up to kPatterns of
+// them, least recently used out first. A patch's counts are mostly those
+// of one of the few dozen patches tessellated before it: of the 3-inch
+// Spikes' 63,000 patches (1,029 different counts), 64 % find theirs among
+// the last 32, where only 10 % found them in the one pattern kept before,
+// and triangulating was 3.4 % of the run's instructions. One per thread.
+class MicroPatterns {
+ public:
+  static constexpr std::size_t kPatterns = 32;
+
+  const MicroTriangulation& pattern(const std::array<std::uint32_t, 3>& segments);
+  // Held in the patterns' buffers.
+  std::size_t bytes() const;
+  // Patterns triangulated so far (for tests of the cache).
+  std::uint64_t built() const { return built_; }
+
+ private:
+  std::vector<MicroTriangulation> patterns_;
+  std::vector<std::uint64_t> lastUsed_;  // of patterns_
+  std::uint64_t clock_ = 0;
+  std::uint64_t built_ = 0;
+};
 
 }  // namespace openfab::tessellate

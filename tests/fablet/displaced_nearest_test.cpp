@@ -46,7 +46,8 @@ std::vector<std::array<glm::vec3, 3>> allMicroTriangles(tessellate::SurfacePhase
   for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t)
     tessellate::splitTriangle(phase.frames(), t, tessellate::patchEdge(phase), patches);
   tessellate::DisplacedPatches d;
-  tessellate::displacePatches(phase, patches, d);
+  tessellate::PatternsPerThread patterns;
+  tessellate::displacePatches(phase, patches, patterns, d);
   std::vector<std::array<glm::vec3, 3>> out;
   for (std::size_t k = 0; k < patches.size(); ++k)
     for (const auto& t : d.micro[k].triangles)

@@ -59,10 +59,10 @@ std::vector<tessellate::SurfacePoint> everyMicroPoint(const tessellate::SurfaceP
   for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t)
     tessellate::splitTriangle(phase.frames(), t, tessellate::patchEdge(phase), patches);
   std::vector<tessellate::SurfacePoint> points;
-  tessellate::MicroTriangulation scratch;
+  tessellate::MicroPatterns patterns;
   tessellate::MicroPatch micro;
   for (const auto& p : patches) {
-    tessellate::tessellatePatch(phase.frames(), p, phase.microEdge(), scratch, micro);
+    tessellate::tessellatePatch(phase.frames(), p, phase.microEdge(), patterns, micro);
     points.insert(points.end(), micro.points.begin(), micro.points.end());
   }
   return points;

@@ -34,13 +34,13 @@ template <class Displace>
 MicroMesh tessellateAll(const SurfaceFrames& frames, double microEdge, Displace displace) {
   MicroMesh out;
   std::vector<Patch> patches;
-  MicroTriangulation scratch;
+  MicroPatterns patterns;
   MicroPatch micro;
   for (std::uint32_t t = 0; t < frames.triangleCount(); ++t) {
     patches.clear();
     splitTriangle(frames, t, 32 * microEdge, patches);
     for (const Patch& p : patches) {
-      tessellatePatch(frames, p, microEdge, scratch, micro);
+      tessellatePatch(frames, p, microEdge, patterns, micro);
       std::vector<std::uint32_t> id(micro.points.size());
       std::vector<glm::dvec3> at(micro.points.size());
       for (std::size_t k = 0; k < micro.points.size(); ++k) {

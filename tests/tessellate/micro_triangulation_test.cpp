@@ -19,26 +19,55 @@ double signedArea(const MicroTriangulation& m, const std::array<std::uint32_t, 3
   return 0.5 * ((b[1] - a[1]) * (c[2] - a[2]) - (c[1] - a[1]) * (b[2] - a[2]));
 }
 
-TEST(MicroTriangulation, AReusedScratchGivesWhatAFreshOneGives) {
-  // The scratch keeps the last pattern and is rebuilt when the counts
-  // change: every call must still give the counts' own pattern.
-  const std::array<std::uint32_t, 3> sequence[] = {{3, 1, 2}, {7, 2, 5}, {7, 2, 5}, {7, 3, 5}, {7, 3, 4},
-                                                   {1, 1, 1}, {7, 3, 4}, {5, 7, 2}};
-  MicroTriangulation reused;
+TEST(MicroTriangulation, KeptPatternsAreWhatAFreshTriangulationGives) {
+  // Counts come back after others, after more than kPatterns others (so
+  // their slot was taken and rebuilt in place), and one pattern follows
+  // another of a different size in a reused slot: each call must still
+  // give the counts' own pattern.
+  std::vector<std::array<std::uint32_t, 3>> sequence = {{3, 1, 2}, {7, 2, 5}, {7, 2, 5}, {7, 3, 5}, {7, 3, 4},
+                                                        {1, 1, 1}, {7, 3, 4}, {5, 7, 2}};
+  const std::uint32_t last = MicroPatterns::kPatterns + 2;
+  for (std::uint32_t n = 1; n <= last; ++n) sequence.push_back({n, n + 1, 2});
+  sequence.push_back({3, 1, 2});           // evicted long ago: rebuilt
+  sequence.push_back({last, last + 1, 2});  // among the last ones: kept
+  sequence.push_back({2, 3, 2});           // evicted since: rebuilt
+  MicroPatterns patterns;
   for (const auto& segments : sequence) {
     SCOPED_TRACE(testing::Message() << segments[0] << "," << segments[1] << "," << segments[2]);
     MicroTriangulation fresh;
     triangulate(segments, fresh);
-    triangulate(segments, reused);
-    ASSERT_EQ(reused.vertices.size(), fresh.vertices.size());
+    const MicroTriangulation& kept = patterns.pattern(segments);
+    EXPECT_EQ(kept.segments, segments);
+    ASSERT_EQ(kept.vertices.size(), fresh.vertices.size());
     for (std::size_t i = 0; i < fresh.vertices.size(); ++i) {
-      EXPECT_EQ(reused.vertices[i].kind, fresh.vertices[i].kind);
-      EXPECT_EQ(reused.vertices[i].index, fresh.vertices[i].index);
-      EXPECT_EQ(reused.vertices[i].step, fresh.vertices[i].step);
-      EXPECT_EQ(reused.vertices[i].weights, fresh.vertices[i].weights);
+      EXPECT_EQ(kept.vertices[i].kind, fresh.vertices[i].kind);
+      EXPECT_EQ(kept.vertices[i].index, fresh.vertices[i].index);
+      EXPECT_EQ(kept.vertices[i].step, fresh.vertices[i].step);
+      EXPECT_EQ(kept.vertices[i].weights, fresh.vertices[i].weights);
     }
-    EXPECT_EQ(reused.triangles, fresh.triangles);
+    EXPECT_EQ(kept.triangles, fresh.triangles);
   }
+  // Found: the second {7, 2, 5} and {7, 3, 4}, and the last of the run.
+  EXPECT_EQ(patterns.built(), sequence.size() - 3);
+}
+
+TEST(MicroTriangulation, PatternsKeepTheLastOnesAskedForAndNoMore) {
+  MicroPatterns patterns;
+  patterns.pattern({4, 4, 4});
+  patterns.pattern({4, 4, 4});
+  EXPECT_EQ(patterns.built(), 1u);
+  // kPatterns - 1 others fill the cache; {4, 4, 4}, asked for again, stays
+  // when one more evicts the least recently used of them, {1, 2, 1}.
+  for (std::uint32_t n = 1; n < MicroPatterns::kPatterns; ++n) patterns.pattern({n, 2, 1});
+  EXPECT_EQ(patterns.built(), MicroPatterns::kPatterns);
+  patterns.pattern({4, 4, 4});
+  patterns.pattern({40, 2, 1});
+  EXPECT_EQ(patterns.built(), MicroPatterns::kPatterns + 1);
+  patterns.pattern({4, 4, 4});
+  patterns.pattern({2, 2, 1});
+  EXPECT_EQ(patterns.built(), MicroPatterns::kPatterns + 1);
+  patterns.pattern({1, 2, 1});
+  EXPECT_EQ(patterns.built(), MicroPatterns::kPatterns + 2);
 }
 
 TEST(MicroTriangulation, TilesThePatchAndCutsEachEdgeIntoItsOwnCount) {
