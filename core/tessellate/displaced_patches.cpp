@@ -1,13 +1,28 @@
 #include "core/tessellate/displaced_patches.h"
 
+#include <stdexcept>
+
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace openfab::tessellate {
 
+void PatternsPerThread::reserve() {
+  const auto slots = static_cast<std::size_t>(tbb::this_task_arena::max_concurrency());
+  if (slots_.size() < slots) slots_.resize(slots);
+}
+
+MicroPatterns& PatternsPerThread::local() {
+  const int slot = tbb::this_task_arena::current_thread_index();
+  if (slot < 0 || static_cast<std::size_t>(slot) >= slots_.size())
+    throw std::logic_error("PatternsPerThread: a thread outside the arena it was reserved for");
+  return slots_[static_cast<std::size_t>(slot)];
+}
+
 std::size_t PatternsPerThread::bytes() const {
-  std::size_t total = 0;
-  for (const MicroPatterns& p : patterns_) total += p.bytes();
+  std::size_t total = slots_.capacity() * sizeof(MicroPatterns);
+  for (const MicroPatterns& p : slots_) total += p.bytes();
   return total;
 }
 
@@ -15,6 +30,7 @@ void displacePatches(SurfacePhase& phase, std::span<const Patch> patches, Patter
                      DisplacedPatches& out) {
   const SurfaceFrames& frames = phase.frames();
   out.micro.resize(patches.size());
+  patterns.reserve();
   tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
     tessellatePatch(frames, patches[k], phase.microEdge(), patterns.local(), out.micro[k]);
   });

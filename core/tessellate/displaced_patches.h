@@ -9,7 +9,6 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
-#include <tbb/enumerable_thread_specific.h>
 
 #include "core/tessellate/micro_patch.h"
 #include "core/tessellate/micro_triangulation.h"
@@ -39,16 +38,23 @@ struct DisplacedPatches {
   }
 };
 
-// Each thread's micro patterns, kept by whoever displaces batch after batch
-// of patches (a stream, a cache), so they outlive a batch.
+// Micro patterns for each thread of the task arena, kept by whoever
+// displaces batch after batch of patches (a stream, a cache), so they
+// outlive a batch. By arena slot, not by thread: a render's calling thread
+// is whichever thread the Studio's pool lends it, and per-thread storage
+// would keep a set for every thread that ever called.
 class PatternsPerThread {
  public:
-  MicroPatterns& local() { return patterns_.local(); }
+  // Makes room for every slot of the current arena; call before its
+  // threads tessellate.
+  void reserve();
+  // The calling thread's, by its slot in the current arena (reserved).
+  MicroPatterns& local();
   // Read between batches: not while a thread tessellates.
   std::size_t bytes() const;
 
  private:
-  tbb::enumerable_thread_specific<MicroPatterns> patterns_;
+  std::vector<MicroPatterns> slots_;
 };
 
 // Tessellates `patches` (in parallel) and displaces every micro vertex with

@@ -45,7 +45,8 @@ void triangulate(const std::array<std::uint32_t, 3>& segments, MicroTriangulatio
 // of one of the few dozen patches tessellated before it: of the 3-inch
 // Spikes' 63,000 patches (1,029 different counts), 64 % find theirs among
 // the last 32, where only 10 % found them in the one pattern kept before,
-// and triangulating was 3.4 % of the run's instructions. One per thread.
+// and triangulating was 3.4 % of the run's instructions. One per thread
+// (by arena slot: displaced_patches.h, PatternsPerThread).
 class MicroPatterns {
  public:
   static constexpr std::size_t kPatterns = 32;

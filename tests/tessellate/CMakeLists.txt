@@ -1,3 +1,3 @@
 openfab_add_gtest(test_tessellate
-  SOURCES micro_triangulation_test.cpp crack_free_test.cpp patch_path_test.cpp
+  SOURCES micro_triangulation_test.cpp crack_free_test.cpp patch_path_test.cpp patterns_per_thread_test.cpp
   LIBS openfab_core)
