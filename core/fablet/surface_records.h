@@ -32,7 +32,7 @@ class SurfaceRecords {
   // normals and uvs, dP/du and dP/dv. Looked up once for the points of one
   // triangle: the surface phase's points come a patch at a time, nearly all
   // of one triangle, and looked up per point it was most of the records'
-  // time (5 % of the 3-inch Spikes' instructions).
+  // time (6 % of the 3-inch Spikes' instructions in slices 200-260).
   struct Triangle {
     std::uint32_t t = ~0u;
     glm::dvec3 corner[3];
