@@ -65,13 +65,21 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
   // the patches the cache used last: a layer of the 12-inch Spikes reaches
   // more displaced patches than the cache holds, and in one direction each
   // layer found those it needed first evicted (slices 1-200 displaced 14.5
-  // GB of patches; 8.9 GB in alternate directions, 52.5 -> 42.3 s).
+  // GB of patches; 8.9 GB in alternate directions, 52.5 -> 42.3 s). Rows
+  // in all layers alternate the same way from one call to the next: the
+  // MagicPostcard's back face is more than the cache holds, and each call
+  // (its one-layer first slab, then the rest; a preview's every slice)
+  // reaches all of it (39,199 -> 34,286 patches displaced in its render,
+  // far slider jumps 1.85 -> 1.41 s).
   std::vector<std::size_t> order(batch.spans.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
-  if (nearest_ && !std::isfinite(use_.exactness.band))
+  if (nearest_ && !std::isfinite(use_.exactness.band)) {
+    const bool down = rowsDown_;
+    rowsDown_ = !rowsDown_;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return batch.spans[a].row < batch.spans[b].row;
+      return down ? batch.spans[a].row > batch.spans[b].row : batch.spans[a].row < batch.spans[b].row;
     });
+  }
   else if (nearest_)
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       const engine::VoxelSpan &p = batch.spans[a], &q = batch.spans[b];

@@ -84,6 +84,8 @@ class FabletVolumeStage final : public engine::VolumeStage {
   std::shared_ptr<const NearestAttributes> attributes_;
   std::unique_ptr<FabletSurfacePhase> displacement_;
   std::unique_ptr<NearestIndex> nearest_;  // when the fablet queries it
+  // Exact queries go through rows downwards on every other call (evaluate).
+  bool rowsDown_ = false;
   voxel::VoxelFrame frame_;
 };
 

@@ -18,6 +18,7 @@
 #include "core/geometry/mesh_reader.h"
 #include "core/tessellate/displaced_patches.h"
 #include "core/world/transform.h"
+#include "core/world/world_file.h"
 #include "tests/fablet/fablet_test_support.h"
 #include "tests/support/test_worlds.h"
 
@@ -341,18 +342,18 @@ TEST(DisplacedNearest, RendersTheSameBytesOnOneThreadAndOnMany) {
   for (const auto& [layer, slots] : one->layers()) ASSERT_EQ(slots, many->layers().at(layer)) << "layer " << layer;
 }
 
-TEST(DisplacedNearest, APrintSessionRendersEachRangeAsTheSameRangeAlone) {
-  // The slice preview's order: a layer, one far below it, the one above
-  // that, then a range up through the first. The stages keep their caches
-  // between ranges (cells rebuilt below, patches reused), and each range's
-  // bytes must be those of a render of that range alone.
-  const world::FabWorld w = spikyBunny();
+// The slice preview's order: a layer, one far below it, the one above that,
+// then a range up through the first. The stages keep their caches between
+// ranges (cells rebuilt below, patches reused; exact queries go through
+// their rows the other way on every other range), and each range's bytes
+// must be those of a render of that range alone.
+void expectSessionRangesAsAlone(const world::FabWorld& w, int minLayers) {
   engine::RenderOptions options;
   options.dither = "floyd-steinberg";
   options.stages = runtime()->stageFactory();
   engine::PrintSession session(w, options);
   const int n = session.layerCount();
-  ASSERT_GT(n, 60);
+  ASSERT_GT(n, minLayers);
   const std::pair<int, int> ranges[] = {{n / 2, n / 2}, {n / 5, n / 5}, {n / 5 + 1, n / 5 + 1}, {n / 5 + 2, n / 2 + 3}};
   for (const auto& range : ranges) {
     testing::MemorySink inSession, alone;
@@ -363,6 +364,21 @@ TEST(DisplacedNearest, APrintSessionRendersEachRangeAsTheSameRangeAlone) {
     ASSERT_EQ(inSession.layers().size(), std::size_t(range.second - range.first + 1));
     EXPECT_EQ(inSession.layers(), alone.layers()) << "layers " << range.first << ".." << range.second;
   }
+}
+
+TEST(DisplacedNearest, APrintSessionRendersEachRangeAsTheSameRangeAlone) {
+  expectSessionRangesAsAlone(spikyBunny(), 60);  // queries within a distance band
+}
+
+TEST(DisplacedNearest, APrintSessionRendersEachRangeOfExactQueriesAsTheSameRangeAlone) {
+  // The MagicPostcard reads @nearest uv and face at every voxel: exact
+  // queries, row by row through each range's layers. A 20 mm card at
+  // 100 DPI and 0.127 mm layers: 79 x 79 voxels a layer, 20 layers.
+  world::FabWorld w = world::loadFabWorld(kSamples + "/magic-postcard.fab");
+  w.printer.dpiX = w.printer.dpiY = 100;
+  w.printer.layerThicknessMm = 0.127;
+  w.objects.at(0).transform = world::composeTransform({20, 20, 1.5}, glm::dvec3(0), {70, 70, 1});
+  expectSessionRangesAsAlone(w, 15);
 }
 
 }  // namespace
