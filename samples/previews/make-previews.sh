@@ -11,7 +11,7 @@ trap 'rm -rf "$tmp"' EXIT
 for entry in default:150 armadillo-shell:320 holes-armadillo:350 foam-bunny:300 foam-toy:350 \
              marble-bunny:250 marble-table:600 magic-postcard:29 anisotropic-rods:200 graded-bar:10 \
              insect-in-amber:110 spiky-armadillo:400 microlens-array:25 tweezers:8 \
-             graded-bar-tiles:2; do
+             graded-bar-tiles:2 armadillo:640 cylinders-3mf:370 fandisk-array:120; do
   name="${entry%%:*}"
   slice="${entry##*:}"
   "$openfab" render -q --no-support "$here/../$name.fab" --slices "$slice" -o "$tmp/$name" >/dev/null
