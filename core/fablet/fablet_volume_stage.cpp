@@ -79,13 +79,13 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return down ? batch.spans[a].row > batch.spans[b].row : batch.spans[a].row < batch.spans[b].row;
     });
-  }
-  else if (nearest_)
+  } else if (nearest_) {
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       const engine::VoxelSpan &p = batch.spans[a], &q = batch.spans[b];
       if (p.layer != q.layer) return p.layer < q.layer;
       return ((batch.slab.firstLayer + p.layer) & 1) ? p.row > q.row : p.row < q.row;
     });
+  }
   for (std::size_t s : order) {
     const engine::VoxelSpan& span = batch.spans[s];
     for (std::int32_t x = span.x0; x < span.x1;) {
