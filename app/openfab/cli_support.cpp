@@ -40,7 +40,7 @@ void warnAboutShapes(const world::FabWorld& world) {
     std::fprintf(stderr,
                  "warning: shape '%s' (%s) is not closed: %s.\n"
                  "         It is voxelized by the parity rule; rows whose ray crosses it an odd number of\n"
-                 "         times are left empty (docs/fab-format.md, \"Open meshes\").\n",
+                 "         times are left empty (docs/fab-format.md, \"Open and non-manifold meshes\").\n",
                  s.name.c_str(), s.path.string().c_str(), s.report.summary().c_str());
   }
 }
