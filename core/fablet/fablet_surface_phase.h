@@ -17,6 +17,7 @@
 
 #include "core/fablet/kernel.h"
 #include "core/fablet/surface_records.h"
+#include "core/tessellate/displacement_memo.h"
 #include "core/tessellate/surface_phase.h"
 
 namespace openfab::fablet {
@@ -47,7 +48,12 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
 
   // The bound the interval kernel inferred (infinity without one).
   double inferredBound() const { return inferred_; }
-  std::size_t bytes() const { return surface_->bytes(); }
+  std::size_t bytes() const { return surface_->bytes() + (memo_ ? memo_->bytes() : 0); }
+
+  // Keeps up to `capBytes` of displaced patches for displacePatches, from
+  // now on: for a surface that more than the voxelizer displaces.
+  void keepDisplacedPatches(std::size_t capBytes) { memo_ = std::make_unique<tessellate::DisplacementMemo>(capBytes); }
+  tessellate::DisplacementMemo* memo() override { return memo_.get(); }
 
  private:
   // The interval kernel's bound of each base triangle's displacement, and
@@ -70,6 +76,7 @@ class FabletSurfacePhase final : public tessellate::SurfacePhase {
   double bound_;
   std::vector<double> triangleBounds_;
   std::vector<geometry::Box3> triangleMotions_;
+  std::unique_ptr<tessellate::DisplacementMemo> memo_;
 };
 
 }  // namespace openfab::fablet

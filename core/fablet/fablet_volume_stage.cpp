@@ -14,6 +14,11 @@
 namespace openfab::fablet {
 namespace {
 
+// Displaced patches kept between the voxelizer's band and the nearest
+// queries (tessellate/displacement_memo.h): at 6 inches the Spikes' repeats
+// came within 64 MB of each other, and 32 MB held only half of them.
+constexpr std::size_t kDisplacedPatchBytes = std::size_t(64) << 20;
+
 // Voxels per group of nearest queries (see runChunk).
 constexpr std::size_t kNearestGroup = std::size_t(1) << 15;
 
@@ -32,10 +37,14 @@ FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixture
   if (!use_.queries) return;
   // The engine voxelizes the displaced surface when the bound is positive
   // (engine/placed_object.cpp); distances must measure to that surface.
-  if (displacement_ && displacement_->bound() > 0)
+  if (displacement_ && displacement_->bound() > 0) {
     nearest_ = std::make_unique<DisplacedNearest>(*displacement_, frame_, DisplacedNearest::kDefaultCacheBytes, use_.exactness);
-  else
+    // The voxelizer's band and the nearest-surface cache displace the same
+    // patches, a few layers apart.
+    displacement_->keepDisplacedPatches(kDisplacedPatchBytes);
+  } else {
     nearest_ = std::make_unique<NearestCells>(*surface_, frame_, use_.exactness);
+  }
 }
 
 std::size_t FabletVolumeStage::bytes() const {

@@ -7,6 +7,7 @@ add_library(openfab_tessellate STATIC
   patch_path.cpp
   micro_triangulation.cpp
   micro_patch.cpp
-  displaced_patches.cpp)
+  displaced_patches.cpp
+  displacement_memo.cpp)
 openfab_target_defaults(openfab_tessellate)
 target_link_libraries(openfab_tessellate PUBLIC openfab_geometry glm::glm PRIVATE TBB::tbb)

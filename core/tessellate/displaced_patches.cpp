@@ -1,10 +1,13 @@
 #include "core/tessellate/displaced_patches.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+
+#include "core/tessellate/displacement_memo.h"
 
 namespace openfab::tessellate {
 
@@ -37,25 +40,48 @@ void displacePatches(SurfacePhase& phase, std::span<const Patch> patches, Patter
   out.firstPoint.assign(patches.size() + 1, 0);
   for (std::size_t k = 0; k < patches.size(); ++k)
     out.firstPoint[k + 1] = out.firstPoint[k] + out.micro[k].points.size();
-  std::vector<SurfacePoint> points(out.firstPoint.back());
-  for (std::size_t k = 0; k < patches.size(); ++k)
-    std::copy(out.micro[k].points.begin(), out.micro[k].points.end(), points.begin() + out.firstPoint[k]);
-
-  out.positions.resize(points.size());
-  phase.displace(points, out.positions);
-  const double bound = phase.bound();
+  out.positions.resize(out.firstPoint.back());
   out.clamped.assign(patches.size(), 0);
-  tbb::parallel_for(std::size_t(0), patches.size(), [&](std::size_t k) {
-    for (std::size_t i = out.firstPoint[k]; i < out.firstPoint[k + 1]; ++i) {
-      glm::dvec3 d = out.positions[i];
+
+  // Patches the memo holds take their micro vertices from it; the others
+  // go through the surface phase together.
+  DisplacementMemo* memo = phase.memo();
+  std::vector<std::size_t> fresh;
+  for (std::size_t k = 0; k < patches.size(); ++k) {
+    const DisplacementMemo::Displaced* held = memo ? memo->find(patches[k]) : nullptr;
+    if (!held) {
+      fresh.push_back(k);
+      continue;
+    }
+    if (held->positions.size() != out.micro[k].points.size())
+      throw std::logic_error("displacePatches: a patch's memo has another number of micro vertices");
+    std::copy(held->positions.begin(), held->positions.end(), out.positions.begin() + out.firstPoint[k]);
+    out.clamped[k] = held->clamped;
+  }
+  std::vector<std::size_t> firstFresh(fresh.size() + 1, 0);
+  for (std::size_t j = 0; j < fresh.size(); ++j) firstFresh[j + 1] = firstFresh[j] + out.micro[fresh[j]].points.size();
+  std::vector<SurfacePoint> points(firstFresh.back());
+  for (std::size_t j = 0; j < fresh.size(); ++j)
+    std::copy(out.micro[fresh[j]].points.begin(), out.micro[fresh[j]].points.end(), points.begin() + firstFresh[j]);
+  std::vector<glm::dvec3> moves(points.size());
+  if (!points.empty()) phase.displace(points, moves);
+  const double bound = phase.bound();
+  tbb::parallel_for(std::size_t(0), fresh.size(), [&](std::size_t j) {
+    const std::size_t k = fresh[j];
+    for (std::size_t i = firstFresh[j]; i < firstFresh[j + 1]; ++i) {
+      glm::dvec3 d = moves[i];
       const double length = glm::length(d);
       if (length > bound) {
         d *= bound / length;
         ++out.clamped[k];
       }
-      out.positions[i] = frames.position(points[i]) + d;
+      out.positions[out.firstPoint[k] + (i - firstFresh[j])] = frames.position(points[i]) + d;
     }
   });
+  if (memo)
+    for (std::size_t k : fresh)
+      memo->keep(patches[k], std::span(out.positions).subspan(out.firstPoint[k], out.micro[k].points.size()),
+                 out.clamped[k]);
 }
 
 }  // namespace openfab::tessellate

@@ -58,7 +58,8 @@ class PatternsPerThread {
 };
 
 // Tessellates `patches` (in parallel) and displaces every micro vertex with
-// `phase` in one call. A displacement longer than the phase's bound is
+// `phase` in one call, but for the patches the phase's memo holds, which
+// it keeps the others in. A displacement longer than the phase's bound is
 // shortened to it: the streaming (object bounds, working sets, the support
 // map, nearest-query candidates) assumed the bound, so the surface is held
 // to it.

@@ -14,6 +14,8 @@
 
 namespace openfab::tessellate {
 
+class DisplacementMemo;
+
 class SurfacePhase {
  public:
   virtual ~SurfacePhase() = default;
@@ -49,6 +51,10 @@ class SurfacePhase {
 
   // Displacement (printer mm) of every point. One caller at a time.
   virtual void displace(std::span<const SurfacePoint> points, std::span<glm::dvec3> out) = 0;
+
+  // Where displacePatches keeps the displaced micro vertices of the
+  // patches displaced last (displacement_memo.h), or null: none are kept.
+  virtual DisplacementMemo* memo() { return nullptr; }
 };
 
 }  // namespace openfab::tessellate
