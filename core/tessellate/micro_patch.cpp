@@ -1,5 +1,7 @@
 #include "core/tessellate/micro_patch.h"
 
+#include <algorithm>
+
 namespace openfab::tessellate {
 namespace {
 
@@ -38,6 +40,41 @@ void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double mic
   for (int e = 0; e < 3; ++e) segments[e] = segmentsFor(patchEdgeLength(frames, t, c[e], c[(e + 1) % 3]), microEdge);
   const MicroTriangulation& pattern = patterns.pattern(segments);
 
+  // How each patch edge names its points, worked out once per edge rather
+  // than for each of its points (per point it was a third of the
+  // tessellation). Points are counted from the edge's canonical end, so
+  // the neighbour sharing the edge computes the very same parameters.
+  struct EdgeNaming {
+    int baseEdge;        // the base edge it lies on, or -1 (inside t)
+    bool fromCorner;     // step j counts from patch corner `index`, else from the other end
+    // On a base edge: the parameters of its ends, the edge's owner and the
+    // owner's corners at the edge's lower- and higher-numbered vertex.
+    double lo, hi;
+    std::uint32_t owner;
+    int loSlot, hiSlot;
+    const PatchCorner *p, *q;  // inside t: from p to q
+  };
+  std::array<EdgeNaming, 3> naming;
+  for (int i = 0; i < 3; ++i) {
+    const PatchCorner& a = c[i];
+    const PatchCorner& b = c[(i + 1) % 3];
+    EdgeNaming& n = naming[i];
+    n.baseEdge = sharedBaseEdge(a, b);
+    if (n.baseEdge >= 0) {
+      const double ua = alongEdge(frames, t, n.baseEdge, a), ub = alongEdge(frames, t, n.baseEdge, b);
+      n.lo = std::min(ua, ub), n.hi = std::max(ua, ub);
+      n.fromCorner = ua < ub;
+      const std::uint32_t va = frames.point(t, n.baseEdge), vb = frames.point(t, (n.baseEdge + 1) % 3);
+      n.owner = frames.edgeOwner(t, n.baseEdge);
+      n.loSlot = frames.cornerOf(n.owner, std::min(va, vb));
+      n.hiSlot = frames.cornerOf(n.owner, std::max(va, vb));
+    } else {
+      n.fromCorner = !canonicallyBefore(b, a);
+      n.p = n.fromCorner ? &a : &b;
+      n.q = n.fromCorner ? &b : &a;
+    }
+  }
+
   out.points.clear();
   out.points.reserve(pattern.vertices.size());
   for (const MicroVertex& v : pattern.vertices) {
@@ -46,23 +83,18 @@ void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double mic
         out.points.push_back(cornerPoint(frames, t, c[v.index]));
         break;
       case MicroVertex::Kind::Edge: {
-        // Counted from the edge's canonical end, so the neighbour sharing
-        // this edge computes the very same parameter.
-        const PatchCorner& a = c[v.index];
-        const PatchCorner& b = c[(v.index + 1) % 3];
-        const std::uint32_t n = segments[v.index];
-        const int e = sharedBaseEdge(a, b);
-        if (e >= 0) {
-          const double ua = alongEdge(frames, t, e, a), ub = alongEdge(frames, t, e, b);
-          const double lo = std::min(ua, ub), hi = std::max(ua, ub);
-          const std::uint32_t j = ua < ub ? v.step : n - v.step;
-          out.points.push_back(onBaseEdge(frames, t, e, lo + (hi - lo) * (double(j) / n)));
+        const EdgeNaming& n = naming[v.index];
+        const std::uint32_t segs = segments[v.index];
+        const std::uint32_t j = n.fromCorner ? v.step : segs - v.step;
+        if (n.baseEdge >= 0) {
+          // As onBaseEdge names it, term by term.
+          const double along = n.lo + (n.hi - n.lo) * (double(j) / segs);
+          SurfacePoint p{n.owner, glm::dvec3(0.0)};
+          p.weights[n.loSlot] = 1.0 - along;
+          p.weights[n.hiSlot] = along;
+          out.points.push_back(p);
         } else {
-          const bool forward = !canonicallyBefore(b, a);
-          const PatchCorner& p = forward ? a : b;
-          const PatchCorner& q = forward ? b : a;
-          const std::uint32_t j = forward ? v.step : n - v.step;
-          out.points.push_back({t, p.weights + (q.weights - p.weights) * (double(j) / n)});
+          out.points.push_back({t, n.p->weights + (n.q->weights - n.p->weights) * (double(j) / segs)});
         }
         break;
       }
