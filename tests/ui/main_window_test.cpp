@@ -14,6 +14,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardItemModel>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -114,7 +115,11 @@ class MainWindowTest : public QObject {
 
  private Q_SLOTS:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);  // keep the user's QSettings out of it
+    // Keep the user's QSettings out of it, and what an earlier run (of this
+    // or another checkout) left there: a remembered export profile from a
+    // checkout since deleted showed in the toolbar.
+    QStandardPaths::setTestModeEnabled(true);
+    QSettings().clear();
     qputenv("OPENFAB_STUDIO_NO_DIALOGS", "1");
   }
 
