@@ -2,12 +2,19 @@
 """Writes bench/RESULTS.md from the JSON reports in bench/results/: the
 render and fablet runs in the columns of the thesis's Table 7.1, set
 against the thesis's own figures, then the stage benchmarks.
-  bench/make_results.py [--record-host]
+  bench/make_results.py [--record-host] [--results DIR --out FILE]
 --record-host (run-suite.sh, as a suite starts) first writes the date and
 this machine's CPU into bench/results/host.json; RESULTS.md names the
 machine from there, so that rewriting it elsewhere (after profiles.md
-changes) does not relabel the suite's figures."""
+changes) does not relabel the suite's figures.
+
+Another machine's suite is kept beside this one's: its bench/results/
+moved to bench/results-NAME/, then --results bench/results-NAME --out
+bench/RESULTS-NAME.md writes its record. The main record lists those
+records and carries bench/profiles.md; theirs do not."""
+import argparse
 import datetime
+import glob
 import json
 import os
 import platform
@@ -15,7 +22,14 @@ import subprocess
 import sys
 
 root = os.path.dirname(os.path.abspath(__file__))
-results = os.path.join(root, "results")
+parser = argparse.ArgumentParser()
+parser.add_argument("--record-host", action="store_true")
+parser.add_argument("--results", default=os.path.join(root, "results"))
+parser.add_argument("--out", default=os.path.join(root, "RESULTS.md"))
+args = parser.parse_args()
+results = os.path.abspath(args.results)
+main_record = results == os.path.join(root, "results")
+shown = os.path.relpath(results, os.path.dirname(root))  # as the repository names it
 
 
 def load(name):
@@ -49,7 +63,7 @@ def this_host():
     return {"date": datetime.date.today().isoformat(), "cpu": cpu(), "threads": os.cpu_count()}
 
 
-if "--record-host" in sys.argv[1:]:
+if args.record_host:
     os.makedirs(results, exist_ok=True)
     with open(os.path.join(results, "host.json.partial"), "w") as f:
         json.dump(this_host(), f, indent=2)
@@ -61,7 +75,7 @@ lines = [
     "# Benchmark results",
     "",
     f"Recorded {host['date']} on {host['cpu']}, {host['threads']} hardware threads,",
-    "by `bench/run-suite.sh` (each benchmark's JSON is in `bench/results/`).",
+    f"by `bench/run-suite.sh` (each benchmark's JSON is in `{shown}/`).",
     "",
     "## Renders (the columns of the thesis's Table 7.1)",
     "",
@@ -147,7 +161,7 @@ if jump:
     lines.append("")
 dither = load("dither.json")
 if dither:
-    lines += ["## Dithering", "", "See `bench/results/dither.json` and docs/dithering.md "
+    lines += ["## Dithering", "", f"See `{shown}/dither.json` and docs/dithering.md "
               "(per method, slab and thread count, before and after). The suite does not run "
               "`bench/dither`: these runs carry their own dates, and may come from another machine.", ""]
     # The latest full run of every method (each entry notes what changed).
@@ -168,11 +182,23 @@ if dither:
                   f"({a['fea_bar_4800']['iterations']} iterations), the 100k-element part in "
                   f"{a['fea_part_100k']['seconds']:.1f} s ({a['fea_part_100k']['iterations']} iterations); "
                   f"before: {fea['before']['fea_bar_4800_seconds']:.2f} s and {fea['before']['fea_part_100k_seconds']:.1f} s.", ""]
-# Profiles are read by a person, not measured by the suite: they come from
-# bench/profiles.md, written by hand from perf runs, and say which code.
-profiles = os.path.join(root, "profiles.md")
-if os.path.exists(profiles):
-    lines += [open(profiles).read().rstrip(), ""]
-out = os.path.join(root, "RESULTS.md")
-open(out, "w").write("\n".join(lines))
-print(open(out).read())
+if main_record:
+    # Other machines' records (see the docstring), by the line that names
+    # their machine.
+    others = sorted(glob.glob(os.path.join(root, "RESULTS-*.md")))
+    if others:
+        lines += ["## Other machines", ""]
+        for path in others:
+            recorded = next((l for l in open(path) if l.startswith("Recorded ")), "Recorded ?").rstrip()
+            lines.append(f"- `bench/{os.path.basename(path)}`: {recorded[len('Recorded '):].rstrip(',')}.")
+        lines.append("")
+    # Profiles are read by a person, not measured by the suite: they come
+    # from bench/profiles.md, written by hand from perf runs, and say which
+    # code.
+    profiles = os.path.join(root, "profiles.md")
+    if os.path.exists(profiles):
+        lines += [open(profiles).read().rstrip(), ""]
+with open(args.out + ".partial", "w") as f:
+    f.write("\n".join(lines))
+os.replace(args.out + ".partial", args.out)
+print(open(args.out).read())
