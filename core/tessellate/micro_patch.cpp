@@ -1,21 +1,31 @@
 #include "core/tessellate/micro_patch.h"
 
 #include <algorithm>
+#include <optional>
 
 namespace openfab::tessellate {
 namespace {
 
-// A point on base edge e of t at `along` (from the edge's lower vertex),
-// named by the edge's owner.
-SurfacePoint onBaseEdge(const SurfaceFrames& frames, std::uint32_t t, int e, double along) {
-  const std::uint32_t a = frames.point(t, e), b = frames.point(t, (e + 1) % 3);
-  SurfacePoint p;
-  p.triangle = frames.edgeOwner(t, e);
-  p.weights = glm::dvec3(0.0);
-  p.weights[frames.cornerOf(p.triangle, std::min(a, b))] = 1.0 - along;
-  p.weights[frames.cornerOf(p.triangle, std::max(a, b))] = along;
-  return p;
-}
+// How points on base edge e of t are named: by the edge's owner, with
+// weights at the owner's corners of the edge's lower- and higher-numbered
+// vertex, so both triangles sharing the edge name a point alike.
+struct BaseEdgeNaming {
+  std::uint32_t owner;
+  int loSlot, hiSlot;
+
+  BaseEdgeNaming(const SurfaceFrames& frames, std::uint32_t t, int e) : owner(frames.edgeOwner(t, e)) {
+    const std::uint32_t a = frames.point(t, e), b = frames.point(t, (e + 1) % 3);
+    loSlot = frames.cornerOf(owner, std::min(a, b));
+    hiSlot = frames.cornerOf(owner, std::max(a, b));
+  }
+  // The point at `along` from the edge's lower vertex.
+  SurfacePoint at(double along) const {
+    SurfacePoint p{owner, glm::dvec3(0.0)};
+    p.weights[loSlot] = 1.0 - along;
+    p.weights[hiSlot] = along;
+    return p;
+  }
+};
 
 SurfacePoint cornerPoint(const SurfaceFrames& frames, std::uint32_t t, const PatchCorner& c) {
   if (c.corner >= 0) {
@@ -26,7 +36,7 @@ SurfacePoint cornerPoint(const SurfaceFrames& frames, std::uint32_t t, const Pat
     p.weights[frames.cornerOf(p.triangle, v)] = 1.0;
     return p;
   }
-  if (c.edge >= 0) return onBaseEdge(frames, t, c.edge, c.along);
+  if (c.edge >= 0) return BaseEdgeNaming(frames, t, c.edge).at(c.along);
   return {t, c.weights};
 }
 
@@ -45,13 +55,11 @@ void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double mic
   // tessellation). Points are counted from the edge's canonical end, so
   // the neighbour sharing the edge computes the very same parameters.
   struct EdgeNaming {
-    int baseEdge;        // the base edge it lies on, or -1 (inside t)
-    bool fromCorner;     // step j counts from patch corner `index`, else from the other end
-    // On a base edge: the parameters of its ends, the edge's owner and the
-    // owner's corners at the edge's lower- and higher-numbered vertex.
+    bool fromCorner;  // step j counts from patch corner `index`, else from the other end
+    // On a base edge (else empty): how it names its points, and the
+    // parameters of the patch edge's ends along it.
+    std::optional<BaseEdgeNaming> base;
     double lo, hi;
-    std::uint32_t owner;
-    int loSlot, hiSlot;
     const PatchCorner *p, *q;  // inside t: from p to q
   };
   std::array<EdgeNaming, 3> naming;
@@ -59,15 +67,11 @@ void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double mic
     const PatchCorner& a = c[i];
     const PatchCorner& b = c[(i + 1) % 3];
     EdgeNaming& n = naming[i];
-    n.baseEdge = sharedBaseEdge(a, b);
-    if (n.baseEdge >= 0) {
-      const double ua = alongEdge(frames, t, n.baseEdge, a), ub = alongEdge(frames, t, n.baseEdge, b);
+    if (const int e = sharedBaseEdge(a, b); e >= 0) {
+      const double ua = alongEdge(frames, t, e, a), ub = alongEdge(frames, t, e, b);
       n.lo = std::min(ua, ub), n.hi = std::max(ua, ub);
       n.fromCorner = ua < ub;
-      const std::uint32_t va = frames.point(t, n.baseEdge), vb = frames.point(t, (n.baseEdge + 1) % 3);
-      n.owner = frames.edgeOwner(t, n.baseEdge);
-      n.loSlot = frames.cornerOf(n.owner, std::min(va, vb));
-      n.hiSlot = frames.cornerOf(n.owner, std::max(va, vb));
+      n.base.emplace(frames, t, e);
     } else {
       n.fromCorner = !canonicallyBefore(b, a);
       n.p = n.fromCorner ? &a : &b;
@@ -86,13 +90,8 @@ void tessellatePatch(const SurfaceFrames& frames, const Patch& patch, double mic
         const EdgeNaming& n = naming[v.index];
         const std::uint32_t segs = segments[v.index];
         const std::uint32_t j = n.fromCorner ? v.step : segs - v.step;
-        if (n.baseEdge >= 0) {
-          // As onBaseEdge names it, term by term.
-          const double along = n.lo + (n.hi - n.lo) * (double(j) / segs);
-          SurfacePoint p{n.owner, glm::dvec3(0.0)};
-          p.weights[n.loSlot] = 1.0 - along;
-          p.weights[n.hiSlot] = along;
-          out.points.push_back(p);
+        if (n.base) {
+          out.points.push_back(n.base->at(n.lo + (n.hi - n.lo) * (double(j) / segs)));
         } else {
           out.points.push_back({t, n.p->weights + (n.q->weights - n.p->weights) * (double(j) / segs)});
         }
