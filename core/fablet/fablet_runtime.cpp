@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -25,6 +26,24 @@ std::string readSource(const std::filesystem::path& path, const std::string& whe
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// The slot of each amount the volume kernel writes (openfl::abi::
+// compositionWords): its Material uniforms in reflection's `materials`
+// order, read from the packed uniforms the kernel sees; 0 (void) for the
+// one word of a fablet without any.
+std::vector<engine::MaterialSlot> compositionSlots(const nlohmann::json& reflection,
+                                                   std::span<const std::uint8_t> uniforms) {
+  std::vector<engine::MaterialSlot> slots;
+  for (const auto& name : reflection.at("materials"))
+    for (const auto& u : reflection.at("uniforms"))
+      if (u.at("name") == name) {
+        std::uint32_t slot = 0;
+        std::memcpy(&slot, uniforms.data() + u.at("offset").get<std::size_t>(), sizeof slot);
+        slots.push_back(static_cast<engine::MaterialSlot>(slot));
+      }
+  if (slots.empty()) slots.push_back(0);
+  return slots;
 }
 
 }  // namespace
@@ -103,16 +122,11 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
   nlohmann::json values = object.fablet->uniforms;
   std::vector<std::uint8_t> uniforms;
   BoundTextures textures;
-  std::uint64_t slots = 0;  // of the Material uniforms
   try {
     textures = bindTextures(r, values, world, where);
     uniforms = openfl::packUniforms(r, values, [&](const std::string& name) -> std::optional<int> {
       for (const auto& m : world.printer.materials)
-        if (m.name == name) {
-          const int slot = world.printer.slotOf(m.id);
-          slots |= engine::slotBit(static_cast<engine::MaterialSlot>(slot));
-          return slot;
-        }
+        if (m.name == name) return world.printer.slotOf(m.id);
       return std::nullopt;
     });
   } catch (const InputError& e) {
@@ -169,9 +183,9 @@ std::unique_ptr<engine::VolumeStage> FabletRuntime::makeStage(const world::FabWo
     // A margin no float rounding of the fablet's comparisons comes near.
     use.exactness.enough = std::max(0.0f, static_cast<float>(needs->firstStep * (1 - 1e-4) - 1e-4));
   }
-  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(), slots,
-                                             use, std::move(surface), std::move(attributes), std::move(displacement),
-                                             frame);
+  return std::make_unique<FabletVolumeStage>(std::move(volume), r.at("volume").at("mixture_capacity").get<int>(),
+                                             compositionSlots(r, uniforms), use, std::move(surface),
+                                             std::move(attributes), std::move(displacement), frame);
 }
 
 }  // namespace openfab::fablet

@@ -1,6 +1,8 @@
 #include "core/fablet/fablet_volume_stage.h"
 
+#include <atomic>
 #include <bit>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <numeric>
@@ -28,12 +30,15 @@ float beyondBand(float band) { return 2 * band + 1.0f; }
 
 }  // namespace
 
-FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, std::uint64_t slots,
-                                     NearestUse use, std::shared_ptr<const NearestSurface> surface,
+FabletVolumeStage::FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity,
+                                     std::vector<engine::MaterialSlot> composition, NearestUse use,
+                                     std::shared_ptr<const NearestSurface> surface,
                                      std::shared_ptr<const NearestAttributes> attributes,
                                      std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame)
-    : kernel_(std::move(volume)), capacity_(mixtureCapacity), slots_(slots), use_(use), surface_(std::move(surface)),
-      attributes_(std::move(attributes)), displacement_(std::move(displacement)), frame_(frame) {
+    : kernel_(std::move(volume)), capacity_(mixtureCapacity), composition_(std::move(composition)), slots_(0),
+      use_(use), surface_(std::move(surface)), attributes_(std::move(attributes)),
+      displacement_(std::move(displacement)), frame_(frame) {
+  for (engine::MaterialSlot s : composition_) slots_ |= engine::slotBit(s);
   if (!use_.queries) return;
   // The engine voxelizes the displaced surface when the bound is positive
   // (engine/placed_object.cpp); distances must measure to that surface.
@@ -203,32 +208,48 @@ void FabletVolumeStage::runChunk(const engine::VolumeBatch& batch, const std::ve
   const std::size_t sizeAt = (openfl::abi::kVolumeVoxelSizeOffset - gpu::kDispatchHeaderBytes) / 4;
   for (int a = 0; a < 3; ++a) push[sizeAt + a] = static_cast<float>(frame_.voxelSizeMm[a]);
   kernel_->run(static_cast<std::uint32_t>(voxels), std::as_bytes(std::span(push)));
+  readCompositions(batch, pieces, out);
+}
 
-  const std::uint32_t* records = kernel_->words("output").data();
-  const std::size_t k = static_cast<std::size_t>(capacity_);
+void FabletVolumeStage::readCompositions(const engine::VolumeBatch& batch, const std::vector<Piece>& pieces,
+                                         engine::MixtureGrid& out) {
+  const engine::SlabInfo& slab = batch.slab;
+  const float* amounts = reinterpret_cast<const float*>(kernel_->words("output").data());
+  const std::size_t k = composition_.size();
+  // The first voxel of the chunk given too many materials, if any.
+  std::atomic<std::size_t> overfull = SIZE_MAX;
   tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
     const Piece& piece = pieces[i];
     const engine::VoxelSpan& span = batch.spans[piece.span];
     const std::size_t first = slab.index(span.layer, span.row, 0);
+    const float* a = amounts + k * piece.first;
     if (k == 2) {
-      for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
-        const std::uint32_t* r = records + 4 * (piece.first + std::size_t(x - piece.x0));
-        out.setTwo(first + x, static_cast<engine::MaterialSlot>(r[0]), std::bit_cast<float>(r[2]),
-                   static_cast<engine::MaterialSlot>(r[1]), std::bit_cast<float>(r[3]));
-      }
+      // setTwo drops an amount <= 0 (or NaN) as the general path does.
+      const engine::MaterialSlot s0 = composition_[0], s1 = composition_[1];
+      for (std::int32_t x = piece.x0; x < piece.x1; ++x, a += 2) out.setTwo(first + x, s0, a[0], s1, a[1]);
       return;
     }
+    // The materials present (amount > 0; NaN is not), in the fablet's
+    // order, as the grid takes them.
     engine::MaterialSlot slots[openfl::abi::kMaxMixtureEntries];
-    float amounts[openfl::abi::kMaxMixtureEntries];
-    for (std::int32_t x = piece.x0; x < piece.x1; ++x) {
-      const std::uint32_t* r = records + 2 * k * (piece.first + std::size_t(x - piece.x0));
+    float present[openfl::abi::kMaxMixtureEntries];
+    for (std::int32_t x = piece.x0; x < piece.x1; ++x, a += k) {
+      std::size_t n = 0;
       for (std::size_t e = 0; e < k; ++e) {
-        slots[e] = static_cast<engine::MaterialSlot>(r[e]);
-        amounts[e] = std::bit_cast<float>(r[k + e]);
+        if (!(a[e] > 0)) continue;
+        if (n == openfl::abi::kMaxMixtureEntries) {
+          std::size_t element = piece.first + std::size_t(x - piece.x0), seen = overfull.load();
+          while (element < seen && !overfull.compare_exchange_weak(seen, element)) {
+          }
+          return;
+        }
+        slots[n] = composition_[e];
+        present[n++] = a[e];
       }
-      out.set(first + x, std::span(slots, k), std::span(amounts, k));
+      out.set(first + x, std::span(slots, n), std::span(present, n));
     }
   });
+  if (overfull != SIZE_MAX) kernel_->failTooManyMaterials(static_cast<std::uint32_t>(overfull.load()));
 }
 
 }  // namespace openfab::fablet

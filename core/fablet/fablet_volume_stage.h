@@ -20,6 +20,7 @@
 // Voxels are processed in span order and every step is a pure function of
 // the voxel, so the result is the same whatever the thread count.
 #include <memory>
+#include <vector>
 
 #include "core/engine/volume_stage.h"
 #include "core/fablet/fablet_surface_phase.h"
@@ -44,12 +45,16 @@ struct NearestUse {
 
 class FabletVolumeStage final : public engine::VolumeStage {
  public:
-  // `attributes` is null when the fablet reads no @nearest varying.
+  // `composition` is the slot of each amount the kernel writes per voxel
+  // (openfl::abi::compositionWords), `mixtureCapacity` the most of them one
+  // voxel may hold. `attributes` is null when the fablet reads no @nearest
+  // varying.
   // `displacement` is the fablet's surface phase when it has @Surface.
   // `surface` is the base mesh for nearest queries; it is needed only when
   // the surface is not displaced.
-  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, std::uint64_t slots, NearestUse use,
-                    std::shared_ptr<const NearestSurface> surface, std::shared_ptr<const NearestAttributes> attributes,
+  FabletVolumeStage(std::unique_ptr<Kernel> volume, int mixtureCapacity, std::vector<engine::MaterialSlot> composition,
+                    NearestUse use, std::shared_ptr<const NearestSurface> surface,
+                    std::shared_ptr<const NearestAttributes> attributes,
                     std::unique_ptr<FabletSurfacePhase> displacement, const voxel::VoxelFrame& frame);
 
   int maxMaterials() const override { return capacity_; }
@@ -72,13 +77,16 @@ class FabletVolumeStage final : public engine::VolumeStage {
   };
   void runChunk(const engine::VolumeBatch& batch, const std::vector<Piece>& pieces, std::size_t voxels,
                 engine::MixtureGrid& out);
+  // The kernel's amounts of the chunk's pieces into their voxels of `out`.
+  void readCompositions(const engine::VolumeBatch& batch, const std::vector<Piece>& pieces, engine::MixtureGrid& out);
   // Fills the piece's nearest records; with `bases`, also each voxel's
   // nearest base point (for @nearest surface outputs).
   void fillNearest(const engine::VolumeBatch& batch, const Piece& piece, tessellate::SurfacePoint* bases);
 
   std::unique_ptr<Kernel> kernel_;
   int capacity_;
-  std::uint64_t slots_;  // slotBit of each Material uniform's slot
+  std::vector<engine::MaterialSlot> composition_;
+  std::uint64_t slots_;  // slotBit of each of composition_
   NearestUse use_;
   std::shared_ptr<const NearestSurface> surface_;
   std::shared_ptr<const NearestAttributes> attributes_;

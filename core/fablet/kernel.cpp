@@ -80,6 +80,10 @@ void Kernel::run(std::uint32_t count, std::span<const std::byte> push) {
   openfl::checkKernelStatus(fablet_, phase_, std::span<const std::uint32_t, 2>(status.data(), 2), loopLimit_);
 }
 
+void Kernel::failTooManyMaterials(std::uint32_t element) const {
+  openfl::throwTooManyMaterials(fablet_, phase_, element);
+}
+
 std::size_t Kernel::bytes() const {
   std::size_t total = 0;
   for (const auto& b : buffers_) total += b.memoryBytes();

@@ -38,9 +38,12 @@ class Kernel {
   std::span<std::uint32_t> words(const std::string& role);
 
   // Runs `count` <= capacity() elements; `push` follows the dispatch header.
-  // Throws the InputError of a runaway loop or an overfull voxel, naming the
-  // fablet, the phase and the element.
+  // Throws the InputError of a runaway loop, naming the fablet, the phase
+  // and the element.
   void run(std::uint32_t count, std::span<const std::byte> push = {});
+  // The InputError of element `element` of the last run given more than
+  // openfl::abi::kMaxMixtureEntries materials, which its reader finds.
+  [[noreturn]] void failTooManyMaterials(std::uint32_t element) const;
 
   // Starts the driver's compile of the pipeline on another thread
   // (gpu::Device::compile); run() waits for it.

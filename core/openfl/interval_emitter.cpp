@@ -355,7 +355,7 @@ std::string emit(const FabletDecl& fablet, const KernelOptions& options) {
   s += "  uint w = local * 6u;\n";
   s += "  oflk_out[w + 0u] = d.lo.x; oflk_out[w + 1u] = d.lo.y; oflk_out[w + 2u] = d.lo.z;\n";
   s += "  oflk_out[w + 3u] = d.hi.x; oflk_out[w + 4u] = d.hi.y; oflk_out[w + 5u] = d.hi.z;\n";
-  s += "  oflk_reportStatus(ofl_dispatch_element(), false);\n}\n";
+  s += "  oflk_reportStatus(ofl_dispatch_element());\n}\n";
   text.append(s);
   return text.text();
 }

@@ -19,6 +19,12 @@ RecordLayout wholeTexels(RecordLayout layout) {
   return layout;
 }
 
+std::uint32_t materialUniforms(const FabletDecl& fablet) {
+  std::uint32_t materials = 0;
+  for (const VarDecl& u : fablet.uniforms) materials += u.type.isHandle(HandleKind::Material) ? 1 : 0;
+  return materials;
+}
+
 }  // namespace
 
 RecordLayout surfaceInputLayout(const PhaseDecl& surface) {
@@ -54,10 +60,10 @@ RecordLayout nearestLayout(const PhaseDecl& volume, bool usesDistance) {
 }
 
 std::uint32_t mixtureCapacity(const FabletDecl& fablet) {
-  std::uint32_t materials = 0;
-  for (const VarDecl& u : fablet.uniforms) materials += u.type.isHandle(HandleKind::Material) ? 1 : 0;
-  return std::clamp(materials, 1u, kMaxMixtureEntries);
+  return std::clamp(materialUniforms(fablet), 1u, kMaxMixtureEntries);
 }
+
+std::uint32_t compositionWords(const FabletDecl& fablet) { return std::max(materialUniforms(fablet), 1u); }
 
 std::vector<Binding> moduleBindings(const FabletDecl& fablet, Phase phase, bool interval) {
   std::vector<Binding> b;
@@ -68,7 +74,7 @@ std::vector<Binding> moduleBindings(const FabletDecl& fablet, Phase phase, bool 
                  interval ? kIntervalOutputWords : surfaceOutputLayout(fablet.surface).stride});
   } else {
     b.push_back({BindingRole::Items, BufferKind::Texel, kTexelWords});  // ivec4 voxel index
-    b.push_back({BindingRole::Output, BufferKind::Storage, 2 * mixtureCapacity(fablet)});
+    b.push_back({BindingRole::Output, BufferKind::Storage, compositionWords(fablet)});
   }
   b.push_back({BindingRole::Status, BufferKind::Storage, 0});
   if (phase == Phase::Volume) {

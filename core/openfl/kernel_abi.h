@@ -13,7 +13,7 @@
 
 namespace openfab::openfl::abi {
 
-inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kVersion = 2;
 inline constexpr std::uint32_t kMaxMixtureEntries = 16;
 inline constexpr std::uint32_t kLoopLimitConstantId = 1;  // 0 is the workgroup size
 // Below 65535 on purpose: llvmpipe (lavapipe) silently ends any one loop
@@ -24,7 +24,6 @@ inline constexpr std::uint32_t kDefaultLoopLimit = 1u << 15;
 // Status flags, OR-ed into the status buffer's first word; the second
 // word receives the smallest failing element (initialise it to ~0u).
 inline constexpr std::uint32_t kStatusLoopBudgetExceeded = 1;
-inline constexpr std::uint32_t kStatusTooManyMaterials = 2;
 
 // Push constants: the dispatch header, then for volume kernels the slab
 // origin and voxel size (std430 offsets).
@@ -36,10 +35,16 @@ inline constexpr std::uint32_t kVolumePushBytes = 48;
 // Surface vertex records start with the SurfaceAttributes fields position,
 // normal, uv, dPdu and dPdv (14 words).
 inline constexpr std::size_t kSurfaceHeaderFields = 5;
-// Volume output per voxel: K uint palette slots (0 = unused), then K float
-// amounts. Materials reach a fablet only as Material uniforms, so K, the
-// most materials one voxel can get, is their number (1..16).
+// The most materials one voxel can get: materials reach a fablet only as
+// Material uniforms, so their number, 1..16.
 std::uint32_t mixtureCapacity(const FabletDecl& fablet);
+// Volume output per voxel: one float amount per Material uniform, in
+// declaration order (one word if there is none). The runtime knows the
+// slot each uniform is bound to, so the kernel writes no slots and does
+// not pack the present ones to the front: on lavapipe every word a lane
+// stores is a scalar store of its own, and slots with amounts at computed
+// positions took a tenth of the Marble kernel's instructions.
+std::uint32_t compositionWords(const FabletDecl& fablet);
 
 enum class BindingRole : std::uint8_t { Items, Output, Status, Nearest, Uniforms, Texels };
 

@@ -59,7 +59,7 @@ std::string emitSurfaceKernel(const FabletDecl& fablet, const KernelOptions& opt
   s += "  uint w = local * " + wordIndex(out.stride) + ";\n";
   s += encodeField(out.fields[0], "displacement", "oflk_out", "w");
   for (std::size_t i = 1; i < out.fields.size(); ++i) s += encodeField(out.fields[i], "v_" + out.fields[i].name, "oflk_out", "w");
-  s += "  oflk_reportStatus(ofl_dispatch_element(), false);\n}\n";
+  s += "  oflk_reportStatus(ofl_dispatch_element());\n}\n";
   text.append(s);
   return text.text();
 }
@@ -72,9 +72,8 @@ std::string emitVolumeKernel(const FabletDecl& fablet, const KernelOptions& opti
   GlslText text;
   commonHeader(text, fablet, options, KernelFlavor::Volume, bindings);
   std::string s = texelInput(bindings, abi::BindingRole::Items, "oflk_voxelIndex");
-  std::string capacity = std::to_string(abi::mixtureCapacity(fablet));
-  s += "struct OflkMixtureRecord { uint slot[" + capacity + "]; float amount[" + capacity + "]; };\n";
-  s += storageBuffer(bindings, abi::BindingRole::Output, "writeonly", "OflkMixtures", "OflkMixtureRecord oflk_mixtures[];");
+  const std::uint32_t words = abi::compositionWords(fablet);
+  s += storageBuffer(bindings, abi::BindingRole::Output, "writeonly", "OflkMixtures", "float oflk_amounts[];");
   if (nearest.stride > 0) s += texelInput(bindings, abi::BindingRole::Nearest, "oflk_nearest");
   if (distance) {
     s += "vec3 oflk_nearestPoint;\nfloat oflk_signedDistance;\n";
@@ -103,17 +102,13 @@ std::string emitVolumeKernel(const FabletDecl& fablet, const KernelOptions& opti
       phase, "attr", [](const Param&) { return std::string(); },
       [&](const Param& p) { return decodeField(*fieldNamed(nearest, p.name, distance ? 2 : 0), "rec"); }, s);
   s += "  OflkComposition mixture = oflk_volume(" + args + ");\n";
-  // Present materials (amount > 0) fill the record from the front.
-  s += "  uint n = 0u;\n  bool tooMany = false;\n";
-  std::uint32_t ordinal = 0;
-  for (const VarDecl& u : fablet.uniforms) {
-    if (!u.type.isHandle(HandleKind::Material)) continue;
-    std::string a = "mixture.amount[" + std::to_string(ordinal++) + "]";
-    s += "  if (" + a + " > 0.0) {\n    if (n < " + capacity + "u) { oflk_mixtures[local].slot[n] = " + glslValueName(u.name) +
-         "; oflk_mixtures[local].amount[n] = " + a + "; n += 1u; } else { tooMany = true; }\n  }\n";
+  // Every amount at its constant place (abi::compositionWords); the
+  // runtime drops those <= 0 and counts the rest.
+  for (std::uint32_t i = 0; i < words; ++i) {
+    const std::string w = std::to_string(i);
+    s += "  oflk_amounts[local * " + std::to_string(words) + "u + " + w + "u] = mixture.amount[" + w + "];\n";
   }
-  s += "  for (uint i = n; i < " + capacity + "u; ++i) { oflk_mixtures[local].slot[i] = 0u; oflk_mixtures[local].amount[i] = 0.0; }\n";
-  s += "  oflk_reportStatus(ofl_dispatch_element(), tooMany);\n}\n";
+  s += "  oflk_reportStatus(ofl_dispatch_element());\n}\n";
   text.append(s);
   return text.text();
 }

@@ -1,7 +1,8 @@
 #pragma once
-// What a kernel's status buffer (kernel_abi.h) says, as the error the
-// engine reports: a runaway loop or an overfull composition names the
-// fablet, the phase and the first failing element.
+// What a kernel reports as the error the engine gives: a runaway loop (its
+// status buffer, kernel_abi.h) or an overfull composition (found by the
+// runtime as it reads the amounts) names the fablet, the phase and the
+// first failing element.
 #include <cstdint>
 #include <span>
 #include <string>
@@ -12,5 +13,8 @@ namespace openfab::openfl {
 // element). Throws InputError naming the fablet when a flag is set.
 void checkKernelStatus(const std::string& fablet, const std::string& phase, std::span<const std::uint32_t, 2> status,
                        std::uint32_t loopLimit);
+
+// Element `element` got more than abi::kMaxMixtureEntries materials.
+[[noreturn]] void throwTooManyMaterials(const std::string& fablet, const std::string& phase, std::uint32_t element);
 
 }  // namespace openfab::openfl

@@ -62,8 +62,7 @@ json reflect(const FabletDecl& fablet, const CompileOptions& options, const Comp
   r["content_hash"] = compiled.contentHash;
   r["workgroup_size_constant_id"] = 0;
   r["loop_limit"] = {{"constant_id", abi::kLoopLimitConstantId}, {"default", options.loopLimit}};
-  r["status_flags"] = {{"loop_budget_exceeded", abi::kStatusLoopBudgetExceeded},
-                       {"too_many_materials", abi::kStatusTooManyMaterials}};
+  r["status_flags"] = {{"loop_budget_exceeded", abi::kStatusLoopBudgetExceeded}};
 
   Std140Block block = std140Layout(fablet.uniforms);
   json uniforms = json::array(), materials = json::array(), textures = json::array();
@@ -134,7 +133,7 @@ json reflect(const FabletDecl& fablet, const CompileOptions& options, const Comp
                    {"nearest_stride_words", layout.stride},
                    {"nearest", varyings},
                    {"mixture_capacity", abi::mixtureCapacity(fablet)},
-                   {"mixture_record_words", 2 * abi::mixtureCapacity(fablet)}};
+                   {"mixture_record_words", abi::compositionWords(fablet)}};
   } else {
     r["volume"] = nullptr;
   }

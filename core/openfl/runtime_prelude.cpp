@@ -28,9 +28,8 @@ struct OflkVolumeAttributes { vec3 voxelCenter; vec3 voxelSize; ivec3 voxelIndex
 )";
   s += "layout(std430, set = 0, binding = " + std::to_string(statusBinding) +
        ") buffer OflkStatus { uint oflk_statusFlags; uint oflk_statusFirstItem; };\n";
-  s += "void oflk_reportStatus(uint element, bool tooManyMaterials) {\n";
-  s += "  uint flags = (oflk_loopExceeded ? " + std::to_string(abi::kStatusLoopBudgetExceeded) +
-       "u : 0u) | (tooManyMaterials ? " + std::to_string(abi::kStatusTooManyMaterials) + "u : 0u);\n";
+  s += "void oflk_reportStatus(uint element) {\n";
+  s += "  uint flags = oflk_loopExceeded ? " + std::to_string(abi::kStatusLoopBudgetExceeded) + "u : 0u;\n";
   s += R"(  if (flags != 0u) {
     atomicOr(oflk_statusFlags, flags);
     atomicMin(oflk_statusFirstItem, element);

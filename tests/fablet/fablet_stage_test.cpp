@@ -87,6 +87,80 @@ TEST(FabletStage, MarbleMixturesMatchTheCppReference) {
   EXPECT_EQ(mixtures.size(slab.index(0, 1, 5)), 0);
 }
 
+// A fablet of 17 Material uniforms m0..m16 bound to printer materials
+// 1..17, giving m_i amount i; voxels whose centre is past x = 11 mm get all
+// of them, the others all but m0 and m5 (amounts 0 and -5 there).
+world::FabWorld manyMaterialsWorld() {
+  std::string uniforms, sets;
+  for (int i = 0; i < 17; ++i) {
+    uniforms += "Material m" + std::to_string(i) + "; ";
+    const std::string amount = i == 0 ? "past" : i == 5 ? "5.0 * (2.0 * past - 1.0)" : std::to_string(i);
+    sets += "mc.Set(m" + std::to_string(i) + ", " + amount + ");\n";
+  }
+  const auto path = test::writeFablet(
+      "many.ofl", "fablet Many { @uniform { " + uniforms + "}\n@Volume(@varying { VolumeAttributes attr }) {\n"
+                  "  float past = attr.voxelCenter.x > 11.0 ? 1.0 : 0.0;\n  MaterialComposition mc;\n" + sets +
+                  "  return mc; } }\n");
+  world::FabWorld w = marbleWorld({});
+  nlohmann::json bound;
+  for (int i = 0; i < 17; ++i) {
+    const auto grey = static_cast<std::uint8_t>(10 * i);
+    if (i >= 3) w.addMaterial(i + 1, "x" + std::to_string(i), {grey, grey, grey});
+    bound["m" + std::to_string(i)] = i < 3 ? std::string(1, char('a' + i)) : "x" + std::to_string(i);
+  }
+  w.objects[0].fablet = world::FabletBinding{path, bound, std::nullopt};
+  return w;
+}
+
+TEST(FabletStage, MaterialsPresentAreKeptInTheFabletsOrderUpToSixteen) {
+  const world::FabWorld w = manyMaterialsWorld();
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  ASSERT_EQ(stage->maxMaterials(), 16);
+  engine::SlabInfo slab;
+  slab.columns = 5, slab.rows = 3, slab.layers = 2;
+  slab.originColumn = 40;  // centres at x = 10.29, 10.54, ... 11.30 mm (100 DPI): the spans stay below 11
+  slab.frame = engine::frameOf(w.printer);
+  std::vector<engine::VoxelSpan> spans;
+  for (int z = 0; z < slab.layers; ++z)
+    for (int y = 0; y < slab.rows; ++y) spans.push_back({z, y, 0, 3});
+  engine::MixtureGrid mixtures(slab.voxelCount(), stage->maxMaterials());
+  stage->evaluate({slab, spans}, mixtures);
+  for (const auto& s : spans)
+    for (int x = s.x0; x < s.x1; ++x) {
+      const std::size_t v = slab.index(s.layer, s.row, x);
+      ASSERT_EQ(mixtures.size(v), 15);
+      // Slots 2..17 but 6 (m5), in order; shares i / (sum of 1..16 but 5).
+      const auto materials = mixtures.materials(v);
+      const auto shares = mixtures.quantities(v);
+      int e = 0;
+      for (int i = 1; i < 17; ++i) {
+        if (i == 5) continue;
+        EXPECT_EQ(materials[e], i + 1) << e;
+        EXPECT_NEAR(shares[e], i / 131.0f, 1e-4f) << e;
+        ++e;
+      }
+    }
+}
+
+TEST(FabletStage, AVoxelGivenMoreThanSixteenMaterialsIsReportedNamingTheFablet) {
+  const world::FabWorld w = manyMaterialsWorld();
+  auto stage = runtime()->makeStage(w, w.objects[0], {});
+  engine::SlabInfo slab;
+  slab.columns = 5, slab.rows = 3, slab.layers = 1;
+  slab.originColumn = 40;  // centres at x = 10.29 ... 11.30 mm: the last two columns get all 17
+  slab.frame = engine::frameOf(w.printer);
+  std::vector<engine::VoxelSpan> spans;
+  for (int y = 0; y < slab.rows; ++y) spans.push_back({0, y, 0, slab.columns});
+  engine::MixtureGrid mixtures(slab.voxelCount(), stage->maxMaterials());
+  try {
+    stage->evaluate({slab, spans}, mixtures);
+    FAIL() << "17 materials in one voxel must be reported";
+  } catch (const InputError& e) {
+    // Element 3: the first voxel past x = 11 mm, in span order.
+    EXPECT_EQ(std::string(e.what()), "fablet Many, @Volume, element 3: more than 16 materials in one voxel");
+  }
+}
+
 TEST(FabletStage, ACancelStopsBeforeTheNextDispatch) {
   // Several dispatches of 1000 voxels: a cancelled batch runs none of them,
   // so the Studio's moving on waits for one dispatch at most.

@@ -95,18 +95,16 @@ TEST(Lavapipe, MarbleMixturesMatchTheCppReference) {
   glm::vec3 origin(-2.0f, 1.0f, 0.5f), size(0.3f, 0.25f, 0.2f);
   std::vector<std::byte> push = volumePush(origin, size);
   device().dispatch(*pipelineFor(*marble.volume, r["volume"]), d.bindings, n * n * n, push);
-  auto out = d.role("output").as<std::uint32_t>();
+  auto out = d.role("output").as<float>();
+  // Two Material uniforms: two amounts a voxel, in their order.
+  ASSERT_EQ(r["volume"]["mixture_capacity"], 2);
+  ASSERT_EQ(r["volume"]["mixture_record_words"], 2);
+  ASSERT_EQ(r["materials"], nlohmann::json::parse(R"(["light", "dark"])"));
   float worst = 0;
   for (int i = 0; i < n * n * n; ++i) {
     glm::vec3 p = origin + (glm::vec3(i % n, (i / n) % n, i / (n * n)) + 0.5f) * size;
     float v = 0.5f + 0.5f * std::sin(p.x * 1.7f + 4.0f * gpu::reference::turbulence(p * 1.7f, 3, 2.0f, 0.5f));
-    ASSERT_EQ(r["volume"]["mixture_capacity"], 2);  // two Material uniforms
-    const std::uint32_t* rec = out.data() + 4 * i;
-    ASSERT_EQ(rec[0], 3u);
-    ASSERT_EQ(rec[1], 7u);
-    float light, dark;
-    std::memcpy(&light, rec + 2, 4);
-    std::memcpy(&dark, rec + 3, 4);
+    const float light = out[2 * i], dark = out[2 * i + 1];
     worst = std::max({worst, std::abs(light - v), std::abs(dark - (1 - v))});
   }
   EXPECT_LT(worst, 1e-5f);
@@ -168,21 +166,16 @@ TEST(Lavapipe, MagicPostcardFrontFaceTakesTheForegroundTexture) {
   }
   std::vector<std::byte> push = volumePush(glm::vec3(0.0f), glm::vec3(1.0f));
   device().dispatch(*pipelineFor(*postcard.volume, r["volume"]), d.bindings, 3, push);
-  auto out = d.role("output").as<std::uint32_t>();
-  auto amount = [&](int voxel, int entry) {
-    float v;
-    std::memcpy(&v, out.data() + 4 * voxel + 2 + entry, 4);  // capacity 2: slots, then amounts
-    return v;
-  };
-  EXPECT_EQ(out[0], 1u);
-  EXPECT_EQ(out[1], 2u);
+  // The amounts of its Material uniforms, in their order.
+  ASSERT_EQ(r["materials"], nlohmann::json::parse(R"(["white", "black"])"));
+  auto out = d.role("output").as<float>();
+  auto amount = [&](int voxel, int entry) { return out[2 * voxel + entry]; };
   EXPECT_NEAR(amount(0, 0), 0.2f, 1e-6);  // white = L
   EXPECT_NEAR(amount(0, 1), 0.8f, 1e-6);  // black = 1 - L
-  EXPECT_EQ(out[4 + 0], 1u);  // below textureDepth: plain white
-  EXPECT_EQ(out[4 + 1], 0u);
-  EXPECT_FLOAT_EQ(amount(1, 0), 1.0f);
-  EXPECT_EQ(out[8 + 0], 1u);  // back face: plain white
-  EXPECT_EQ(out[8 + 1], 0u);
+  EXPECT_FLOAT_EQ(amount(1, 0), 1.0f);  // below textureDepth: plain white
+  EXPECT_EQ(amount(1, 1), 0.0f);
+  EXPECT_FLOAT_EQ(amount(2, 0), 1.0f);  // back face: plain white
+  EXPECT_EQ(amount(2, 1), 0.0f);
 }
 
 TEST(Lavapipe, MagicPostcardSurfaceDisplacesTheBackFaceByTheBackgroundImage) {
