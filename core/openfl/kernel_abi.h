@@ -43,7 +43,7 @@ std::uint32_t mixtureCapacity(const FabletDecl& fablet);
 // slot each uniform is bound to, so the kernel writes no slots and does
 // not pack the present ones to the front: on lavapipe every word a lane
 // stores is a scalar store of its own, and slots with amounts at computed
-// positions took a tenth of the Marble kernel's instructions.
+// positions took a quarter of the Marble kernel's instructions.
 std::uint32_t compositionWords(const FabletDecl& fablet);
 
 enum class BindingRole : std::uint8_t { Items, Output, Status, Nearest, Uniforms, Texels };
