@@ -277,7 +277,37 @@ void DisplacedNearest::displace(std::span<const std::uint32_t> ids) {
                                                                  micro.triangles);
   });
   for (std::uint32_t id : ids) residentBytes_ += resident_[id]->bytes();
+  for (std::uint32_t id : displacedIds) reliefBytes_ += resident_[id]->bytes();
   displaced_ += ids.size();
+  reliefPatches_ += displacedIds.size();
+}
+
+bool DisplacedNearest::layerOutgrowsCache(std::int32_t firstLayer, std::int32_t lastLayer) const {
+  if (reliefPatches_ == 0 || firstPatch_.empty() || !std::isfinite(reach_) || lastLayer < firstLayer) return false;
+  // Each base triangle with relief is within reach of the layers whose
+  // heights come within reach (and prepare()'s margin) of its own; summed
+  // over the layers as a difference array.
+  const float margin = withSlack(reach_) + 2 * grid_.cellRadius();
+  const float z0 = grid_.voxelCentre({0, 0, firstLayer}).z;
+  const float layerMm = grid_.voxelCentre({0, 0, firstLayer + 1}).z - z0;
+  const auto layers = static_cast<std::size_t>(lastLayer - firstLayer) + 1;
+  std::vector<std::int64_t> patches(layers + 1, 0);
+  for (std::uint32_t t = 0; t + 1 < firstPatch_.size(); ++t) {
+    if (!(phase_.triangleBound(t) > 0)) continue;
+    const double lo = std::ceil((baseHeights_[t][0] - margin - z0) / layerMm);
+    const double hi = std::floor((baseHeights_[t][1] + margin - z0) / layerMm);
+    if (hi < 0 || lo > double(layers - 1) || lo > hi) continue;
+    const std::int64_t n = firstPatch_[t + 1] - firstPatch_[t];
+    patches[static_cast<std::size_t>(std::max(lo, 0.0))] += n;
+    patches[static_cast<std::size_t>(std::min(hi, double(layers - 1))) + 1] -= n;
+  }
+  const double perPatch = double(reliefBytes_) / double(reliefPatches_);
+  std::int64_t reached = 0;
+  for (std::size_t k = 0; k < layers; ++k) {
+    reached += patches[k];
+    if (double(reached) * perPatch > double(cacheBytes_)) return true;
+  }
+  return false;
 }
 
 void DisplacedNearest::evict() {

@@ -80,6 +80,9 @@ class DisplacedNearest final : public NearestIndex {
   void prepare(std::span<const glm::ivec3> voxels) override;
   void queryRun(const glm::ivec3& first, std::span<NearestPoint> out) const override;
   std::size_t bytes() const override;
+  // By the patches of relief within reach of each layer, at the mean size
+  // of those displaced so far (false before any).
+  bool layerOutgrowsCache(std::int32_t firstLayer, std::int32_t lastLayer) const override;
 
   // Patches displaced so far, counting those displaced again after the
   // cache evicted them (for benchmarks and tests of the cache).
@@ -134,6 +137,8 @@ class DisplacedNearest final : public NearestIndex {
   std::size_t residentBytes_ = 0;
   std::size_t freedSinceTrim_ = 0;  // by evict since it last gave pages back
   std::uint64_t displaced_ = 0;
+  // Patches displaced with relief (a bound above 0), and their bytes.
+  std::uint64_t reliefPatches_ = 0, reliefBytes_ = 0;
   tessellate::PatternsPerThread patterns_;
 };
 

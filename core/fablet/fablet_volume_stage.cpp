@@ -68,13 +68,16 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
     pieces.clear();
     inChunk = 0;
   };
-  // Exact queries everywhere (no distance band) go row by row through all
-  // of the slab's layers: a deep voxel reaches surface far from its layer,
-  // so each layer alone would need most of the surface's patches, and the
-  // patch cache would displace them again for every layer (the 60 mm
-  // MagicPostcard: 129 s in layer order, 21.5 s in row order). Within a band
-  // queries stay near their layer, and layer order measured 6 % faster
-  // (Spikes at 6 inches). Alternate layers go through their rows in
+  // A slab goes row by row through all of its layers when one layer's
+  // queries would reach more displaced geometry than the patch cache
+  // holds, which would then displace it all again for every layer: with no
+  // distance band a deep voxel reaches surface far from its layer (the 60
+  // mm MagicPostcard: 129 s in layer order, 21.5 s in row order), and
+  // within a band a large print's layer can outgrow it too (the
+  // MagicPostcard's 0.35 mm band: 24.4 s in layer order, 8.0 s in row
+  // order on Zen 5). Otherwise queries stay near their layer, and layer
+  // order measured 6 % faster (Spikes at 6 inches; at 3 inches row order
+  // took 16.9-20.7 s against 16.6-17.1 s on Zen 1). Alternate layers go through their rows in
   // opposite directions, so a layer starts where the last one ended, among
   // the patches the cache used last: a layer of the 12-inch Spikes reaches
   // more displaced patches than the cache holds, and in one direction each
@@ -87,7 +90,9 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
   // far slider jumps 1.85 -> 1.41 s).
   std::vector<std::size_t> order(batch.spans.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
-  if (nearest_ && !std::isfinite(use_.exactness.band)) {
+  const std::int32_t lastLayer = batch.slab.firstLayer + batch.slab.layers - 1;
+  if (nearest_ && (!std::isfinite(use_.exactness.band) ||
+                   nearest_->layerOutgrowsCache(batch.slab.firstLayer, lastLayer))) {
     const bool down = rowsDown_;
     rowsDown_ = !rowsDown_;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -129,10 +134,14 @@ void FabletVolumeStage::fillNearest(const engine::VolumeBatch& batch, const Piec
     if (hit.distance > use_.exactness.band) {
       // Beyond the band: a point straight above the voxel centre (the
       // fablet reads distance() only at the centre, or the band would be
-      // unbounded).
+      // unbounded), and @nearest varyings from the first triangle's first
+      // corner, which the result does not depend on there either
+      // (distance_band.h); whatever point a query gave up on must not show.
       hit.distance = beyondBand(use_.exactness.band);
       hit.point = glm::vec3(frame_.centreMm(slab.originColumn + x, 0), frame_.centreMm(y, 1),
                             frame_.centreMm(z, 2) + hit.distance);
+      hit.triangle = 0;
+      hit.weights = {1.0f, 0.0f, 0.0f};
     }
     std::uint32_t* r = records + (piece.first + std::size_t(x - piece.x0)) * stride;
     if (use_.distance) {

@@ -42,6 +42,15 @@ class NearestIndex {
   }
   // Memory held now (cells, cached geometry).
   virtual std::size_t bytes() const = 0;
+  // Whether the queries of one layer in [firstLayer, lastLayer] would
+  // reach more geometry than the index caches, so that going through a
+  // slab layer by layer would build the same geometry again for every
+  // layer, and row by row through all its layers is the better order.
+  // Answers change only the speed, never a query's result.
+  virtual bool layerOutgrowsCache(std::int32_t firstLayer, std::int32_t lastLayer) const {
+    (void)firstLayer, (void)lastLayer;
+    return false;
+  }
 };
 
 }  // namespace openfab::fablet

@@ -180,21 +180,31 @@ TEST(DisplacedNearest, MatchesBruteForceOverEveryMicroTriangle) {
   }
 }
 
-TEST(DisplacedNearest, WithADistanceBandOnlyPatchesNearThePreparedHeightsAreHeld) {
-  // The bumpy bunny at 240 mm: a band of 1.2 mm, the 3.2 mm cells and the
-  // 1.4 mm bound reach 11 mm up and down from what is prepared.
-  world::FabWorld w = testing::emptyWorld(63.5, 0.4, {300, 300, 300});
-  w.addObject(fabletObject(w, "bunny-closed-6k.obj", {0, 240, 0}, {150, 150, 100}, kSamples + "/fablets/Bumps.ofl",
-                           {{"body", "a"}, {"height", 0.8}, {"period", 3.0}}));
-  auto stage = runtime()->makeStage(w, w.objects[0], {});
-  tessellate::SurfacePhase& phase = *stage->surfacePhase();
-  const voxel::VoxelFrame frame = engine::frameOf(w.printer);
-  std::vector<tessellate::Patch> patches;
+// The bumpy bunny at 240 mm, 0.4 mm voxels, and its base surface's box.
+struct TallBumpy {
+  world::FabWorld world = testing::emptyWorld(63.5, 0.4, {300, 300, 300});
+  std::unique_ptr<engine::VolumeStage> stage;
   geometry::Box3 box;
-  for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t) {
-    tessellate::splitTriangle(phase.frames(), t, tessellate::patchEdge(phase), patches);
-    for (int c = 0; c < 3; ++c) box.extend(phase.frames().corner(t, c));
+  TallBumpy() {
+    world.addObject(fabletObject(world, "bunny-closed-6k.obj", {0, 240, 0}, {150, 150, 100},
+                                 kSamples + "/fablets/Bumps.ofl", {{"body", "a"}, {"height", 0.8}, {"period", 3.0}}));
+    stage = runtime()->makeStage(world, world.objects[0], {});
+    const tessellate::SurfacePhase& phase = *stage->surfacePhase();
+    for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t)
+      for (int c = 0; c < 3; ++c) box.extend(phase.frames().corner(t, c));
   }
+};
+
+TEST(DisplacedNearest, WithADistanceBandOnlyPatchesNearThePreparedHeightsAreHeld) {
+  // A band of 1.2 mm, the 3.2 mm cells and the 1.4 mm bound reach 11 mm up
+  // and down from what is prepared.
+  TallBumpy bunny;
+  tessellate::SurfacePhase& phase = *bunny.stage->surfacePhase();
+  const voxel::VoxelFrame frame = engine::frameOf(bunny.world.printer);
+  const geometry::Box3& box = bunny.box;
+  std::vector<tessellate::Patch> patches;
+  for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t)
+    tessellate::splitTriangle(phase.frames(), t, tessellate::patchEdge(phase), patches);
   // Voxels at the base surface's vertices within a layer of two heights,
   // low and high: all within the band of the displaced surface.
   auto near = [&](double height) {
@@ -239,6 +249,38 @@ TEST(DisplacedNearest, WithADistanceBandOnlyPatchesNearThePreparedHeightsAreHeld
   int within = 0;
   for (float d : lowFirst) within += d <= 1.2f;
   EXPECT_GT(within, int(low.size()) / 2);  // answered, not beyond the band
+}
+
+TEST(DisplacedNearest, SaysWhenTheReliefWithinReachOfALayerOutgrowsTheCache) {
+  // With a 1.2 mm band one layer reaches the ring of patches around it,
+  // some megabytes; none above the bunny.
+  TallBumpy bunny;
+  tessellate::SurfacePhase& phase = *bunny.stage->surfacePhase();
+  const voxel::VoxelFrame frame = engine::frameOf(bunny.world.printer);
+  const geometry::Box3& box = bunny.box;
+  const auto layerAt = [](double z) { return std::int32_t(std::floor(z / 0.4)); };
+  const std::int32_t middle = layerAt(box.lo.z + 0.5 * box.size().z), above = layerAt(box.hi.z + 20);
+  std::vector<glm::ivec3> voxels;
+  for (std::uint32_t t = 0; t < phase.frames().triangleCount(); ++t)
+    if (const glm::dvec3 p = phase.frames().corner(t, 0); layerAt(p.z) == middle)
+      voxels.push_back(glm::ivec3(glm::floor(p / 0.4)));
+  ASSERT_GT(voxels.size(), 10u);
+
+  const std::size_t small = std::size_t(64) << 10;
+  DisplacedNearest tight(phase, frame, small, {1.2f, 0});
+  EXPECT_FALSE(tight.layerOutgrowsCache(middle, middle));  // nothing displaced yet: no size to go by
+  tight.prepare(voxels);
+  EXPECT_TRUE(tight.layerOutgrowsCache(middle, middle));
+  EXPECT_TRUE(tight.layerOutgrowsCache(middle, above));  // one layer of the range is enough
+  EXPECT_FALSE(tight.layerOutgrowsCache(above, above + 10));
+  DisplacedNearest roomy(phase, frame, DisplacedNearest::kDefaultCacheBytes, {1.2f, 0});
+  roomy.prepare(voxels);
+  EXPECT_FALSE(roomy.layerOutgrowsCache(middle, middle));
+  // Exact queries everywhere reach the whole surface from every layer;
+  // the stage goes row by row for them whatever this says.
+  DisplacedNearest exact(phase, frame, small);
+  exact.prepare(voxels);
+  EXPECT_FALSE(exact.layerOutgrowsCache(middle, middle));
 }
 
 TEST(DisplacedNearest, FlatTrianglesAreSearchedAsThemselves) {
