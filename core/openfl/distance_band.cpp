@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,12 @@ struct Value {
   json a, b;                     // Affine, AbsAffine
   std::vector<json> thresholds;  // Flat: distances where the value may change
   bool steps = false;            // Flat: and constant between them (comparisons only)
+  // Flat conditions: their value beyond every threshold, deeper inside
+  // than all of them, when it is known. A choice it decides there no
+  // longer depends on what the other side depends on, whatever that is
+  // (a @nearest varying, the raw distance): `face == FRONT &&
+  // abs(distance(p)) <= depth` is false beyond the depth.
+  std::optional<bool> beyond;
   bool attributes = false;       // Free: the VolumeAttributes handle
   bool voxelCenter = false;      // Free: equal to attr.voxelCenter
   // Which assignment a variable's value comes from (0: a temporary): two
@@ -107,10 +114,27 @@ Value join(const Value& x, const Value& y) {
   return combine(x, y);
 }
 
-// x or y, chosen by `condition`.
-Value select(const Value& condition, const Value& x, const Value& y) {
-  if (sameKind(x, y) && (determinesValue(x) || (x.version != 0 && x.version == y.version))) return x;
-  return condition.dep == Dep::Free ? join(x, y) : combine(condition, join(x, y));
+// What is left of `usual` (a value that is anything) where `condition`
+// is known beyond the thresholds: there the value is `kept`, and if that
+// is constant beyond its own thresholds, so is the value beyond all of
+// them. Between them it stays anything: no steps.
+Value guarded(const Value& condition, const Value& kept, Value usual) {
+  if (usual.dep != Dep::Raw || condition.dep != Dep::Flat || !condition.beyond) return usual;
+  if (kept.dep != Dep::Free && kept.dep != Dep::Flat) return usual;
+  std::vector<json> t = condition.thresholds;
+  t.insert(t.end(), kept.thresholds.begin(), kept.thresholds.end());
+  Value v = flat(std::move(t), false);
+  if (v.dep == Dep::Flat && kept.dep == Dep::Flat) v.beyond = kept.beyond;
+  return v;
+}
+
+// `whenTrue` or `whenFalse`, chosen by `condition`.
+Value select(const Value& condition, const Value& whenTrue, const Value& whenFalse) {
+  if (sameKind(whenTrue, whenFalse) &&
+      (determinesValue(whenTrue) || (whenTrue.version != 0 && whenTrue.version == whenFalse.version)))
+    return whenTrue;
+  if (condition.dep == Dep::Free) return join(whenTrue, whenFalse);
+  return guarded(condition, condition.beyond.value_or(false) ? whenTrue : whenFalse, combine(condition, join(whenTrue, whenFalse)));
 }
 
 // Where a d + b crosses `limit`.
@@ -121,12 +145,69 @@ bool isComparison(TokenKind op) {
          op == TokenKind::EqEq || op == TokenKind::NotEq;
 }
 
-// `v` (a function of d) against the uniform-only `limit`.
-Value compared(const Value& v, const Value& limit) {
-  if (v.dep == Dep::Affine && isUniformOnly(limit)) return flat({crossing(v, limit.expr)}, true);
-  if (v.dep == Dep::AbsAffine && isUniformOnly(limit))
-    return flat({crossing(v, limit.expr), crossing(v, apply("neg", {limit.expr}))}, true);
-  return combine(v, limit);
+// The comparison `x op limit` for x far above every limit (up) or far
+// below.
+bool comparedFar(TokenKind op, bool up) {
+  switch (op) {
+    case TokenKind::Greater:
+    case TokenKind::GreaterEq: return up;
+    case TokenKind::Less:
+    case TokenKind::LessEq: return !up;
+    case TokenKind::NotEq: return true;
+    default: return false;  // EqEq
+  }
+}
+
+// The comparison `limit op x` as `x op' limit`.
+TokenKind mirrored(TokenKind op) {
+  switch (op) {
+    case TokenKind::Less: return TokenKind::Greater;
+    case TokenKind::Greater: return TokenKind::Less;
+    case TokenKind::LessEq: return TokenKind::GreaterEq;
+    case TokenKind::GreaterEq: return TokenKind::LessEq;
+    default: return op;
+  }
+}
+
+// `v` (a function of d) against the uniform-only `limit`, as `v op limit`.
+// Beyond the crossings, deep inside (d towards minus infinity), |a d + b|
+// grows without bound and a d + b goes the way of -a, when a's sign is
+// known without uniforms (a zero a crosses nowhere: no band at all).
+Value compared(const Value& v, const Value& limit, TokenKind op) {
+  if (!isUniformOnly(limit) || !isDistanceShaped(v)) return combine(v, limit);
+  Value c = v.dep == Dep::Affine
+                ? flat({crossing(v, limit.expr)}, true)
+                : flat({crossing(v, limit.expr), crossing(v, apply("neg", {limit.expr}))}, true);
+  if (c.dep != Dep::Flat) return c;
+  if (v.dep == Dep::AbsAffine) {
+    c.beyond = comparedFar(op, true);
+  } else if (std::optional<double> a = band::evaluate(v.a, [](const std::string&) { return std::nullopt; });
+             a && *a != 0) {
+    c.beyond = comparedFar(op, *a < 0);
+  }
+  return c;
+}
+
+// `x && y` (or `x || y`) of two values, where the side that decides it
+// beyond the thresholds makes it known there.
+Value logical(TokenKind op, const Value& x, const Value& y) {
+  const bool decides = op == TokenKind::PipePipe;  // the value that decides alone
+  Value v = combine(x, y);
+  for (const Value* side : {&x, &y})
+    if (side->dep == Dep::Flat && side->beyond == decides) {
+      v = guarded(*side, *side, v);
+      if (v.dep == Dep::Flat) v.beyond = decides;
+      return v;
+    }
+  if (v.dep == Dep::Flat && x.dep == Dep::Flat && y.dep == Dep::Flat && x.beyond && y.beyond) v.beyond = !decides;
+  return v;
+}
+
+// `!v`: for a condition known beyond its thresholds, known the other way.
+Value negated(Value v) {
+  if (v.dep == Dep::Flat && v.beyond) v.beyond = !*v.beyond;
+  v.version = 0;  // another number than v's
+  return v;
 }
 
 struct Frame {
@@ -187,7 +268,8 @@ class Interpreter {
     Value* var = find(root->name, &entryControl);
     if (!var) return;  // uniforms and constants cannot be assigned
     Value next = root == &target ? part : join(*var, part);
-    if (!(control_ == *entryControl)) next = combine(control_, join(*var, next));
+    if (!(control_ == *entryControl))
+      next = guarded(control_, control_.beyond.value_or(false) ? next : *var, combine(control_, join(*var, next)));
     next.version = ++versions_;
     *var = next;
   }
@@ -206,6 +288,7 @@ class Interpreter {
   Value unary(const Expr& e) {
     Value v = expr(*e.args[0]);
     if (e.op == TokenKind::Plus) return v;
+    if (e.op == TokenKind::Bang && v.dep == Dep::Flat) return negated(v);
     if (e.op != TokenKind::Minus) return combine(v, {});
     if (v.dep == Dep::Affine) return affine(apply("neg", {v.a}), apply("neg", {v.b}));
     if (isUniformOnly(v)) return uniformOnly(apply("neg", {v.expr}));
@@ -235,14 +318,16 @@ class Interpreter {
   Value binary(const Expr& e) {
     Value l = expr(*e.args[0]);
     if (e.op == TokenKind::AmpAmp || e.op == TokenKind::PipePipe) {
-      // The right side runs only for some left values.
-      Value r = conditionally(l, [&] { return expr(*e.args[1]); });
-      return combine(l, r);
+      // The right side runs only when the left does not decide: && on
+      // true, || on false.
+      const Value runs = e.op == TokenKind::AmpAmp ? l : negated(l);
+      Value r = conditionally(runs, [&] { return expr(*e.args[1]); });
+      return logical(e.op, l, r);
     }
     Value r = expr(*e.args[1]);
     if (isComparison(e.op)) {
-      if (isDistanceShaped(l)) return compared(l, r);
-      if (isDistanceShaped(r)) return compared(r, l);
+      if (isDistanceShaped(l)) return compared(l, r, e.op);
+      if (isDistanceShaped(r)) return compared(r, l, mirrored(e.op));
       return combine(l, r);
     }
     return e.type.isScalar() ? arithmetic(e.op, l, r) : combine(l, r);
@@ -285,7 +370,8 @@ class Interpreter {
     return v;
   }
 
-  // scopes_ holds one way through; `other` another (same frames).
+  // scopes_ holds the way through when `condition` holds, `other` the
+  // way when it does not (same frames).
   void mergeInto(const Value& condition, const std::vector<Frame>& other) {
     for (std::size_t i = 0; i < scopes_.size() && i < other.size(); ++i)
       for (auto& [name, v] : scopes_[i].vars)
@@ -303,7 +389,7 @@ class Interpreter {
     std::vector<Frame> afterX = scopes_;
     scopes_ = before;
     Value y = expr(*e.args[2]);
-    mergeInto(c, afterX);
+    mergeInto(negated(c), afterX);
     return select(c, x, y);
   }
 
@@ -461,6 +547,9 @@ class Interpreter {
       case StmtKind::Continue: return true;
       case StmtKind::Return: {
         Value v = s.expr ? expr(*s.expr) : Value{};
+        // A return that code beyond the thresholds never reaches gives
+        // them nothing.
+        if (v.dep == Dep::Raw && control_.dep == Dep::Flat && control_.beyond == false) v = flat(control_.thresholds, false);
         if (control_.dep != Dep::Free) v = combine(control_, v);
         result_ = result_ ? join(*result_, v) : v;
         return true;
@@ -474,14 +563,14 @@ class Interpreter {
     Value c = expr(*s.expr);
     const Value saved = control_;
     const std::vector<Frame> before = scopes_;
-    control_ = combine(saved, c);
+    control_ = logical(TokenKind::AmpAmp, saved, c);
     bool exits = stmt(*s.then);
     Value thenControl = control_;
     std::vector<Frame> afterThen = scopes_;
     scopes_ = before;
-    control_ = combine(saved, c);
+    control_ = logical(TokenKind::AmpAmp, saved, negated(c));
     if (s.otherwise) exits = stmt(*s.otherwise) || exits;
-    mergeInto(c, afterThen);
+    mergeInto(negated(c), afterThen);
     control_ = exits ? combine(thenControl, control_) : saved;
     return exits;
   }

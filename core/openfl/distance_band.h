@@ -16,17 +16,21 @@
 // function a d + b of it (or |a d + b|) with uniform-only a and b, a
 // function of d that is constant beyond a set of thresholds (comparisons
 // and clamps of an affine value against uniform-only limits), or anything
-// else. Control flow joins the conditions it depends on. If the returned
-// composition (and every loop condition, since loops may exhaust their
-// budget) is independent of distance or constant beyond thresholds, the
-// reflection lists the thresholds as expressions over uniforms; B, the
-// deepest of them, is evaluated when uniforms are bound. A result built
-// from comparisons alone is also constant between its thresholds: in the
-// shell between the surface and the first one, any distance there will
-// do, and a query may stop at the first surface point it finds that near. Anything the
-// analysis cannot follow (distance() of another point than the voxel
-// centre, @nearest reads, ramps with a voxel-dependent limit, min/max of a
-// distance) makes the band unbounded, and queries stay exact everywhere.
+// else. Control flow joins the conditions it depends on; a condition of
+// comparisons knows its value beyond its thresholds, so what it rules out
+// there (a @nearest read under `abs(distance(p)) <= depth`) does not count
+// beyond them. If the returned composition (and every loop condition,
+// since loops may exhaust their budget) is independent of distance or
+// constant beyond thresholds, the reflection lists the thresholds as
+// expressions over uniforms; B, the deepest of them, is evaluated when
+// uniforms are bound. A result built from comparisons alone is also
+// constant between its thresholds: in the shell between the surface and
+// the first one, any distance there will do, and a query may stop at the
+// first surface point it finds that near. Anything the analysis cannot
+// follow (distance() of another point than the voxel centre, @nearest
+// reads outside such a condition, ramps with a voxel-dependent limit,
+// min/max of a distance) makes the band unbounded, and queries stay exact
+// everywhere.
 #include <cstdint>
 #include <optional>
 #include <span>

@@ -72,6 +72,16 @@ std::unique_ptr<testing::MemorySink> render(const world::FabWorld& w) {
   return sink;
 }
 
+// Each voxel in `differ` lies within `tolerance` (displaced distances'
+// quarter voxel) of `depth` from the displaced surface of `w`'s object.
+void expectAllNearTheDepth(const world::FabWorld& w, const std::vector<glm::ivec3>& differ, float depth, float tolerance) {
+  auto stage = test::runtime()->makeStage(w, w.objects[0], {});
+  DisplacedNearest reference(*stage->surfacePhase(), engine::frameOf(w.printer));
+  reference.prepare(differ);
+  for (const glm::ivec3& v : differ)
+    ASSERT_NEAR(std::abs(reference.query(v).distance), depth, tolerance + 1e-4f) << v.x << "," << v.y << "," << v.z;
+}
+
 TEST(DistanceBandRender, GradedShellOnTheBaseMeshMatchesExactQueries) {
   const nlohmann::json shell = {{"skin", "a"}, {"core", "b"}, {"shell", 0.6}, {"grading", 0.9}};
   world::FabWorld bounded = bunnyWith(kSamples + "/fablets/DistanceShell.ofl", shell);
@@ -109,13 +119,24 @@ TEST(DistanceBandRender, ZebraLayerOnDisplacedSpikesMatchesExactQueries) {
   // within that tolerance than the search without. So voxels may differ,
   // but only those whose distance is that near the zebra layer's depth.
   const std::vector<glm::ivec3> differ = differences(*render(bounded), *render(exact));
-  auto stage = test::runtime()->makeStage(bounded, bounded.objects[0], {});
-  DisplacedNearest reference(*stage->surfacePhase(), engine::frameOf(bounded.printer));
-  reference.prepare(differ);
-  const float tolerance = 0.25f * 0.3f;
-  for (const glm::ivec3& v : differ)
-    ASSERT_NEAR(reference.query(v).distance, 0.9f, tolerance + 1e-4f) << v.x << "," << v.y << "," << v.z;
+  expectAllNearTheDepth(bounded, differ, 0.9f, 0.25f * 0.3f);
   EXPECT_LT(differ.size(), std::size_t(5000));  // of about 208,000
+}
+
+TEST(DistanceBandRender, NearestVaryingsUnderADepthMatchExactQueries) {
+  // The MagicPostcard reads @nearest varyings, but only where
+  // abs(distance) <= textureDepth lets them through: its band is the
+  // depth, on a back face displaced by up to 1 mm.
+  world::FabWorld bounded = test::postcardWorld(2.0);
+  world::FabWorld exact = test::postcardWorld(2.0);
+  exact.objects[0].fablet->path = twin("MagicPostcard.ofl", "abs(distance(attr.voxelCenter)) <= textureDepth",
+                                       "abs(distance(attr.voxelCenter)) <= textureDepth + 0.0 * attr.voxelCenter.x");
+  EXPECT_FLOAT_EQ(exactnessOf(bounded).band, 0.3f);
+  EXPECT_EQ(exactnessOf(bounded).enough, 0.0f);  // the texture reads uv, which varies within the depth
+  EXPECT_EQ(exactnessOf(exact).band, std::numeric_limits<float>::infinity());
+  // As with the spikes: voxels may differ only where their distance is
+  // within the quarter-voxel tolerance of the depth.
+  expectAllNearTheDepth(bounded, differences(*render(bounded), *render(exact)), 0.3f, 0.25f * 0.1f);
 }
 
 }  // namespace

@@ -101,6 +101,14 @@ TEST(DistanceBand, FollowsAffineValuesRampsAndHelpers) {
                    0.75);
   // A threshold at the surface itself leaves no first step.
   EXPECT_EQ(firstStepOf(volumeFablet("if (distance(p) < 0.0) mc.Set(a, 1); return mc;"), kValues), 0.0);
+  // The raw distance, but only where a comparison lets it through: beyond
+  // the threshold d keeps its 0.
+  EXPECT_DOUBLE_EQ(boundOf(volumeFablet("float d = 0.0; if (distance(p) > -k) d = distance(p); mc.Set(a, d); return mc;"),
+                           kValues),
+                   0.75);
+  EXPECT_EQ(firstStepOf(volumeFablet("float d = 0.0; if (distance(p) > -k) d = distance(p); mc.Set(a, d); return mc;"),
+                        kValues),
+            0.0);
   // A distance the result ignores: no query needs to be exact.
   EXPECT_DOUBLE_EQ(boundOf(volumeFablet("float d = distance(p); mc.Set(a, 1); return mc;"), kValues), 0.0);
 }
@@ -113,8 +121,6 @@ TEST(DistanceBand, IsUnboundedWhereTheAnalysisCannotFollow) {
       "if (distance(p) > -k + 0.0 * p.x) mc.Set(a, 1); return mc;",
       // Another point than the voxel centre.
       "if (distance(p + float3(1.0, 0.0, 0.0)) > -k) mc.Set(a, 1); return mc;",
-      // A distance assigned under a condition, then used raw.
-      "float d = 0.0; if (distance(p) > -k) d = distance(p); mc.Set(a, d); return mc;",
       // An early exit, then the raw distance.
       "if (distance(p) > -k) return mc; mc.Set(a, -distance(p)); return mc;",
       // One-sided: min(d, k) keeps growing more negative inside.
@@ -127,9 +133,59 @@ TEST(DistanceBand, IsUnboundedWhereTheAnalysisCannotFollow) {
       "float s = 0.0; while (s < -distance(p)) { s += 1.0; } mc.Set(a, 1); return mc;",
   };
   for (const std::string& body : bodies) EXPECT_FALSE(hasBand(volumeFablet(body), kValues)) << body;
-  // @nearest varyings are read raw (MagicPostcard's face).
-  CompiledFablet postcard = compileFablet(readSample("MagicPostcard.ofl"), "MagicPostcard.ofl", frontEndOnly());
-  EXPECT_TRUE(postcard.reflection.at("distance_band").is_null());
+}
+
+// A fablet whose volume body `body` also reads @nearest varyings uv and
+// face (attr, p and mc declared as in volumeFablet).
+std::string nearestFablet(const std::string& body) {
+  return "fablet F {\n  @uniform { Material a; Material b; float k; }\n"
+         "  @Volume(@varying { VolumeAttributes attr, @nearest float2 uv, @nearest int face }) {\n"
+         "    float3 p = attr.voxelCenter;\n    MaterialComposition mc;\n" +
+         body + "\n  }\n}\n";
+}
+
+const json kNearestValues = {{"a", "x"}, {"b", "y"}, {"k", 0.75}};
+
+TEST(DistanceBand, NearestVaryingsCountOnlyWhereAComparisonLetsThemThrough) {
+  // @nearest values are anything, as the raw distance is; but a condition
+  // known beyond its thresholds decides the result there without them.
+  // No first step: within the band the result reads them.
+  const json postcard = {{"border", {0.05, 0.05}}, {"textureDepth", 0.35}, {"maxThickness", 1.0},  // textures apart
+                         {"white", "w"}, {"black", "k"}};
+  CompiledFablet c = compileFablet(readSample("MagicPostcard.ofl"), "MagicPostcard.ofl", frontEndOnly());
+  std::vector<std::uint8_t> uniforms = packUniforms(c.reflection, postcard, [](const std::string&) { return 1; });
+  const std::optional<DistanceNeeds> needs = evaluateDistanceBand(c.reflection, uniforms);
+  ASSERT_TRUE(needs.has_value());
+  EXPECT_DOUBLE_EQ(needs->band, double(0.35f));
+  EXPECT_EQ(needs->firstStep, 0.0);
+  const std::vector<std::string> bounded = {
+      "if (face == 0 && abs(distance(p)) <= k) mc.Set(a, uv.x); else mc.Set(b, 1); return mc;",
+      "if (abs(distance(p)) <= k && face == 0) mc.Set(a, uv.x); else mc.Set(b, 1); return mc;",
+      "mc.Set(a, distance(p) > -k ? uv.x : 1.0); return mc;",
+      "if (distance(p) < -k || face == 1) mc.Set(b, 1); else mc.Set(a, uv.y); return mc;",
+      "if (distance(p) > -k) { if (face == 0) mc.Set(a, uv.x); } return mc;",
+      "if (!(distance(p) <= -k) && face == 0) mc.Set(a, uv.x); return mc;",
+      "if (-distance(p) < k) { mc.Set(a, uv.x); return mc; } mc.Set(b, 1); return mc;",
+      // The raw distance in the mixture, under the condition.
+      "if (face == 0 && distance(p) >= -k) mc.Set(a, uv.x - distance(p)); return mc;",
+  };
+  for (const std::string& body : bounded) {
+    ASSERT_TRUE(hasBand(nearestFablet(body), kNearestValues)) << body;
+    EXPECT_DOUBLE_EQ(boundOf(nearestFablet(body), kNearestValues), 0.75) << body;
+    EXPECT_EQ(firstStepOf(nearestFablet(body), kNearestValues), 0.0) << body;
+  }
+  const std::vector<std::string> unbounded = {
+      // Beyond the threshold || is decided by the face.
+      "if (face == 0 || abs(distance(p)) <= k) mc.Set(a, uv.x); return mc;",
+      // The condition holds beyond it: uv reaches the result there.
+      "if (abs(distance(p)) > k) mc.Set(a, uv.x); return mc;",
+      "if (face == 0 && abs(distance(p)) <= k) {} mc.Set(a, uv.x); return mc;",
+      // Which way d k goes deep inside depends on the sign of k.
+      "if (distance(p) * k > -1.0 && face == 0) mc.Set(a, uv.x); return mc;",
+      // An early exit beyond the threshold, then uv.
+      "if (distance(p) < -k) { mc.Set(b, 1); return mc; } mc.Set(a, uv.x); return mc;",
+  };
+  for (const std::string& body : unbounded) EXPECT_FALSE(hasBand(nearestFablet(body), kNearestValues)) << body;
 }
 
 TEST(DistanceBand, GivesUpQuicklyOnCodeThatWouldGrowIt) {
