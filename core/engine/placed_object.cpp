@@ -40,10 +40,15 @@ void placeDisplaced(const world::FabWorld& world, const voxel::VoxelFrame& frame
   const geometry::Box3 box = others.contains(reach) && volume.contains(reach) ? reach : p.displaced->displacedBox(allowed);
   for (int a = 0; a < 3; ++a) {
     if (box.lo[a] < allowed.lo[a] || box.hi[a] > allowed.hi[a]) {
+      // By how much, to significant digits: a part placed flush on the
+      // plate and displaced down by its own bound can miss by micrometres,
+      // which "spans -0.000" alone would hide.
+      const double by = std::max(volume.lo[a] - box.lo[a], box.hi[a] - volume.hi[a]);
       char buf[256];
       std::snprintf(buf, sizeof buf,
-                    "its displaced surface leaves the build volume along %c: spans %.3f..%.3f mm, volume is 0..%.3f mm",
-                    "xyz"[a], box.lo[a], box.hi[a], world.printer.buildVolumeMm[a]);
+                    "its displaced surface leaves the build volume along %c by %.3g mm: spans %.3f..%.3f mm, volume is "
+                    "0..%.3f mm",
+                    "xyz"[a], by, box.lo[a], box.hi[a], world.printer.buildVolumeMm[a]);
       throw InputError((world.file.empty() ? std::string("fab world") : world.file.string()) + ": object '" +
                            world.objects[p.objectIndex].name + "'",
                        buf);

@@ -236,7 +236,8 @@ TEST(Displacement, ADisplacedSurfaceMayNotLeaveTheBuildVolume) {
                            {{"body", "a"}, {"amount", 1.0}}));
   const std::string what = errorOf([&] { test::renderThreshold(w); });
   EXPECT_NE(what.find("object 'ball'"), std::string::npos) << what;
-  EXPECT_NE(what.find("leaves the build volume along z"), std::string::npos) << what;
+  // The ball's lowest point, at 10.5 - 10 - 1 mm.
+  EXPECT_NE(what.find("leaves the build volume along z by 0.5 mm"), std::string::npos) << what;
 }
 
 TEST(Displacement, SupportFillsExactlyBelowTheDisplacedSurface) {
