@@ -134,7 +134,8 @@ Value select(const Value& condition, const Value& whenTrue, const Value& whenFal
       (determinesValue(whenTrue) || (whenTrue.version != 0 && whenTrue.version == whenFalse.version)))
     return whenTrue;
   if (condition.dep == Dep::Free) return join(whenTrue, whenFalse);
-  return guarded(condition, condition.beyond.value_or(false) ? whenTrue : whenFalse, combine(condition, join(whenTrue, whenFalse)));
+  const Value& kept = condition.beyond.value_or(false) ? whenTrue : whenFalse;
+  return guarded(condition, kept, combine(condition, join(whenTrue, whenFalse)));
 }
 
 // Where a d + b crosses `limit`.
@@ -549,7 +550,8 @@ class Interpreter {
         Value v = s.expr ? expr(*s.expr) : Value{};
         // A return that code beyond the thresholds never reaches gives
         // them nothing.
-        if (v.dep == Dep::Raw && control_.dep == Dep::Flat && control_.beyond == false) v = flat(control_.thresholds, false);
+        if (v.dep == Dep::Raw && control_.dep == Dep::Flat && control_.beyond == false)
+          v = flat(control_.thresholds, false);
         if (control_.dep != Dep::Free) v = combine(control_, v);
         result_ = result_ ? join(*result_, v) : v;
         return true;
