@@ -15,7 +15,7 @@ namespace {
 
 // Bumped whenever generated code or reflection changes, so stale cache
 // entries miss.
-constexpr std::string_view kCompilerVersion = "openfl-6";
+constexpr std::string_view kCompilerVersion = "openfl-7";
 
 std::uint32_t crcOf(std::string_view text) {
   return crc32Of({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});

@@ -573,8 +573,27 @@ class Interpreter {
     control_ = logical(TokenKind::AmpAmp, saved, negated(c));
     if (s.otherwise) exits = stmt(*s.otherwise) || exits;
     mergeInto(negated(c), afterThen);
+    // After a branch that always returns, what follows runs only the other
+    // way: `if (distance(p) < -k) return core;` leaves the rest of the
+    // fablet unreachable beyond k.
+    if (alwaysReturns(*s.then)) return true;  // control_: the else way's
+    if (s.otherwise && alwaysReturns(*s.otherwise)) {
+      control_ = thenControl;
+      return true;
+    }
     control_ = exits ? combine(thenControl, control_) : saved;
     return exits;
+  }
+
+  // Whether every way through `s` ends in a return (break and continue
+  // leave less: a for loop's step still runs after a continue).
+  static bool alwaysReturns(const Stmt& s) {
+    switch (s.kind) {
+      case StmtKind::Return: return true;
+      case StmtKind::Block: return std::any_of(s.body.begin(), s.body.end(), [](const StmtPtr& b) { return alwaysReturns(*b); });
+      case StmtKind::If: return s.otherwise && alwaysReturns(*s.then) && alwaysReturns(*s.otherwise);
+      default: return false;
+    }
   }
 
   bool loop(const Stmt& s) {
@@ -602,7 +621,13 @@ class Interpreter {
         break;
       }
     }
-    if (exits) control_ = end;
+    if (exits) {
+      // What follows a loop also runs when its body never did: a body's
+      // return known not to be reached beyond the thresholds says nothing
+      // of that.
+      control_ = end;
+      control_.beyond.reset();
+    }
     return exits;
   }
 

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
+#include <string>
 
 #include "core/fablet/displaced_nearest.h"
 #include "core/fablet/fablet_volume_stage.h"
@@ -32,7 +34,9 @@ std::filesystem::path twin(const std::string& fablet, const std::string& from, c
   const std::size_t at = source.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   source.replace(at, from.size(), to);
-  return test::writeFablet("Unbounded" + fablet, source);
+  // Named by its text: tests run in parallel, and two twins of one fablet
+  // must not overwrite each other.
+  return test::writeFablet(std::to_string(std::hash<std::string>{}(source)) + fablet, source);
 }
 
 // The bunny, 30 mm tall, at 0.3 mm voxels with `fablet`.
@@ -137,6 +141,20 @@ TEST(DistanceBandRender, NearestVaryingsUnderADepthMatchExactQueries) {
   // As with the spikes: voxels may differ only where their distance is
   // within the quarter-voxel tolerance of the depth.
   expectAllNearTheDepth(bounded, differences(*render(bounded), *render(exact)), 0.3f, 0.25f * 0.1f);
+}
+
+TEST(DistanceBandRender, AnEarlyReturnBeyondTheDepthRendersAsTheBranch) {
+  // The same card, its choice written as an early return deep inside and
+  // then a test of the face alone: the same band, the same bytes.
+  world::FabWorld branch = test::postcardWorld(2.0);
+  world::FabWorld early = test::postcardWorld(2.0);
+  early.objects[0].fablet->path =
+      twin("MagicPostcard.ofl", "if (face == FRONT && abs(distance(attr.voxelCenter)) <= textureDepth) {",
+           "if (abs(distance(attr.voxelCenter)) > textureDepth) { mc.Set(white, 1); return mc; }\n"
+           "        if (face == FRONT) {");
+  EXPECT_FLOAT_EQ(exactnessOf(early).band, 0.3f);
+  EXPECT_EQ(exactnessOf(early).enough, 0.0f);
+  EXPECT_TRUE(differences(*render(early), *render(branch)).empty());
 }
 
 }  // namespace

@@ -168,6 +168,9 @@ TEST(DistanceBand, NearestVaryingsCountOnlyWhereAComparisonLetsThemThrough) {
       "if (-distance(p) < k) { mc.Set(a, uv.x); return mc; } mc.Set(b, 1); return mc;",
       // The raw distance in the mixture, under the condition.
       "if (face == 0 && distance(p) >= -k) mc.Set(a, uv.x - distance(p)); return mc;",
+      // An early return beyond the threshold, then uv.
+      "if (distance(p) < -k) { mc.Set(b, 1); return mc; } mc.Set(a, uv.x); return mc;",
+      "if (distance(p) >= -k) { mc.Set(a, uv.x); } else { return mc; } mc.Add(b, uv.y); return mc;",
   };
   for (const std::string& body : bounded) {
     ASSERT_TRUE(hasBand(nearestFablet(body), kNearestValues)) << body;
@@ -182,8 +185,15 @@ TEST(DistanceBand, NearestVaryingsCountOnlyWhereAComparisonLetsThemThrough) {
       "if (face == 0 && abs(distance(p)) <= k) {} mc.Set(a, uv.x); return mc;",
       // Which way d k goes deep inside depends on the sign of k.
       "if (distance(p) * k > -1.0 && face == 0) mc.Set(a, uv.x); return mc;",
-      // An early exit beyond the threshold, then uv.
-      "if (distance(p) < -k) { mc.Set(b, 1); return mc; } mc.Set(a, uv.x); return mc;",
+      // An early return within the band: beyond it uv is read.
+      "if (distance(p) > -k) { mc.Set(b, 1); return mc; } mc.Set(a, uv.x); return mc;",
+      // A return beyond it only for some faces.
+      "if (distance(p) < -k) { if (face == 0) return mc; } mc.Set(a, uv.x); return mc;",
+      // A loop may not run at all: what follows it runs beyond too.
+      "for (float t = 0.0; t < k; t += 1.0) { if (distance(p) < -k) { mc.Set(b, 1); return mc; } }"
+      " mc.Set(a, uv.x); return mc;",
+      // A continue still runs the loop's step, which reads uv.
+      "for (float t = 0.0; t < 1.0; t += uv.x) { if (distance(p) < -k) continue; mc.Add(a, 0.1); } return mc;",
   };
   for (const std::string& body : unbounded) EXPECT_FALSE(hasBand(nearestFablet(body), kNearestValues)) << body;
 }
