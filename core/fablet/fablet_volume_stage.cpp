@@ -68,26 +68,24 @@ void FabletVolumeStage::evaluate(const engine::VolumeBatch& batch, engine::Mixtu
     pieces.clear();
     inChunk = 0;
   };
-  // A slab goes row by row through all of its layers when one layer's
-  // queries would reach more displaced geometry than the patch cache
-  // holds, which would then displace it all again for every layer: with no
-  // distance band a deep voxel reaches surface far from its layer (the 60
-  // mm MagicPostcard: 129 s in layer order, 21.5 s in row order), and
-  // within a band a large print's layer can outgrow it too (the
-  // MagicPostcard's 0.35 mm band: 24.4 s in layer order, 8.0 s in row
-  // order on Zen 5). Otherwise queries stay near their layer, and layer
-  // order measured 6 % faster (Spikes at 6 inches; at 3 inches row order
-  // took 16.9-20.7 s against 16.6-17.1 s on Zen 1). Alternate layers go through their rows in
-  // opposite directions, so a layer starts where the last one ended, among
-  // the patches the cache used last: a layer of the 12-inch Spikes reaches
-  // more displaced patches than the cache holds, and in one direction each
-  // layer found those it needed first evicted (slices 1-200 displaced 14.5
-  // GB of patches; 8.9 GB in alternate directions, 52.5 -> 42.3 s). Rows
-  // in all layers alternate the same way from one call to the next: the
-  // MagicPostcard's back face is more than the cache holds, and each call
-  // (its one-layer first slab, then the rest; a preview's every slice)
-  // reaches all of it (39,199 -> 34,286 patches displaced in its render,
-  // far slider jumps 1.85 -> 1.41 s).
+  // A slab goes row by row through all of its layers when one layer's queries
+  // would reach more displaced geometry than the patch cache holds, which
+  // would then displace it all again for every layer: with no distance band a
+  // deep voxel reaches surface far from its layer (the 60 mm MagicPostcard:
+  // 129 s in layer order, 21.5 s in row order), and within a band a large
+  // print's layer can outgrow it too (the MagicPostcard's 0.35 mm band: 24.4 s
+  // in layer order, 8.0 s in row order on Zen 5). Otherwise queries stay near
+  // their layer, and layer order measured 6 % faster (Spikes at 6 inches; at 3
+  // inches row order took 16.9-20.7 s against 16.6-17.1 s on Zen 1). Alternate
+  // layers go through their rows in opposite directions, so a layer starts
+  // where the last one ended, among the patches the cache used last (when the
+  // 12-inch Spikes still went layer by layer, beyond the cache, each layer in
+  // one direction found those it needed first evicted: slices 1-200 displaced
+  // 14.5 GB of patches, 8.9 GB in alternate directions, 52.5 -> 42.3 s). Rows in all layers alternate the same way
+  // from one call to the next: the MagicPostcard's back face is more than the
+  // cache holds, and each call (its one-layer first slab, then the rest; a
+  // preview's every slice) reaches all of it (39,199 -> 34,286 patches
+  // displaced in its render, far slider jumps 1.85 -> 1.41 s).
   std::vector<std::size_t> order(batch.spans.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   const std::int32_t lastLayer = batch.slab.firstLayer + batch.slab.layers - 1;
